@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.25)
+project(causeway VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CAUSEWAY_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(CAUSEWAY_TESTS "Build the test suite" ON)
+option(CAUSEWAY_BENCH "Build the benchmarks in bench/" OFF)
+
+include(cmake/dependencies.cmake)
+include(cmake/causeway_library.cmake)
+
+add_subdirectory(core)
+add_subdirectory(domains)
+add_subdirectory(components)
+add_subdirectory(tools)
+
+if(CAUSEWAY_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CAUSEWAY_BENCH)
+  add_subdirectory(bench)
+endif()

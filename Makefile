@@ -1,0 +1,35 @@
+# Two entry points that do all the set-up on a fresh Debian machine:
+#   make run    installs packages, builds, simulates the default example
+#   make test   installs packages, builds, runs every test
+BUILD ?= build
+TYPE ?= Release
+JOBS ?= $(shell nproc)
+EXAMPLE ?= examples/electrical/rc_step.yaml
+
+.PHONY: setup configure build run test sanitize bench clean
+
+setup:
+	@bash tools/scripts/setup.sh
+
+configure: setup
+	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=$(TYPE) $(CMAKE_EXTRA) > /dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	$(BUILD)/causeway simulate $(EXAMPLE) -o $(BUILD)/result.csv
+	@echo "results in $(BUILD)/result.csv"
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# AddressSanitizer + UBSan build and tests, in build-sanitize/.
+sanitize:
+	@$(MAKE) test BUILD=build-sanitize TYPE=Debug CMAKE_EXTRA=-DCAUSEWAY_SANITIZE=ON
+
+bench: build
+	@bash bench/run_rc_ladder.sh
+
+clean:
+	rm -rf $(BUILD)

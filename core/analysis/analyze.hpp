@@ -1,0 +1,12 @@
+#pragma once
+// Structural analysis of a simplified flat system, start to finish:
+// derivatives as variables → Pantelides → dummy derivatives → BLT and
+// symbolic elimination → initial conditions.
+#include "core/analysis/dae_form.hpp"
+#include "core/simplify/aliases.hpp"
+
+namespace causeway::analysis {
+
+DaeForm analyze(const simplify::SimplifiedSystem& simplified);
+
+}  // namespace causeway::analysis

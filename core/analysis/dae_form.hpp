@@ -1,0 +1,74 @@
+#pragma once
+// The model after structural analysis, in the form the solvers take:
+//   F(t, y, y') = 0 over slots y (states and algebraic unknowns),
+// plus what is needed around it: explicit assignments for the variables that
+// were solved symbolically, aliases, parameters, and the initial conditions.
+// Expressions here contain only slot symbols, derivative symbols of
+// differential slots, parameter symbols and time.
+#include <string>
+#include <vector>
+
+#include "core/common/source_location.hpp"
+#include "core/flatten/flat_system.hpp"
+#include "core/simplify/aliases.hpp"
+#include "core/symbolic/expr.hpp"
+
+namespace causeway::analysis {
+
+struct Slot {
+  symbolic::SymbolId symbol = 0;        // y[k]
+  bool differential = false;
+  symbolic::SymbolId derivative = 0;    // y'[k] (differential slots only)
+  std::string name;
+  double start = 0.0;
+  bool fixed = false;
+  double nominal = 1.0;
+};
+
+struct Residual {
+  symbolic::Expr expr;
+  std::string description;  // for messages: origin and equation
+};
+
+struct Assignment {
+  symbolic::SymbolId symbol = 0;
+  std::string name;
+  symbolic::Expr value;  // over earlier assignments' symbols, slots, derivatives, parameters, time
+};
+
+struct InitialCondition {
+  symbolic::Expr residual;  // over slots, derivatives, parameters (assignments substituted)
+  std::string description;
+  bool defaulted = false;   // added because the state had no initial condition
+};
+
+struct StructureStats {
+  int components = 0;
+  int flat_equations = 0;
+  int flat_unknowns = 0;
+  int aliases = 0;
+  int differentiated_equations = 0;
+  int dummy_derivatives = 0;
+  int structural_index = 0;
+  int states = 0;
+  int eliminated = 0;             // solved explicitly by substitution
+  int largest_algebraic_loop = 0;
+  int blocks = 0;
+};
+
+struct DaeForm {
+  std::string model_name;
+  std::vector<flatten::FlatParameter> parameters;
+  std::vector<Slot> slots;
+  std::vector<Residual> residuals;          // as many as slots
+  std::vector<Assignment> assignments;      // in dependency order
+  std::vector<simplify::Alias> aliases;
+  std::vector<InitialCondition> initial_conditions;  // as many as differential slots, once complete
+  std::vector<std::string> notes;           // for the user (e.g. states fixed at start)
+  // Every variable name of the model with its defining symbol, in declaration
+  // order, for output selection: slots, derivatives, assignments, aliases.
+  std::vector<std::pair<std::string, symbolic::SymbolId>> declared_order;
+  StructureStats stats;
+};
+
+}  // namespace causeway::analysis

@@ -1,0 +1,111 @@
+#include "core/analysis/index_reduction.hpp"
+
+#include "core/analysis/singularity_report.hpp"
+#include "core/common/error.hpp"
+#include "core/structure/dummy_derivatives.hpp"
+#include "core/structure/pantelides.hpp"
+#include "core/structure/structural_error.hpp"
+#include "core/symbolic/analysis.hpp"
+#include "core/symbolic/differentiate.hpp"
+
+namespace causeway::analysis {
+
+using symbolic::Expr;
+
+structure::BipartiteGraph incidence_graph(const WorkingSystem& system) {
+  structure::BipartiteGraph graph;
+  graph.num_variables = static_cast<int>(system.variables.size());
+  for (const auto& eq : system.equations) graph.add_equation(system.incidence(eq.residual));
+  return graph;
+}
+
+namespace {
+
+structure::StateSelect to_structure(model::StateSelect s) {
+  switch (s) {
+    case model::StateSelect::Never: return structure::StateSelect::Never;
+    case model::StateSelect::Avoid: return structure::StateSelect::Avoid;
+    case model::StateSelect::Default: return structure::StateSelect::Default;
+    case model::StateSelect::Prefer: return structure::StateSelect::Prefer;
+    case model::StateSelect::Always: return structure::StateSelect::Always;
+  }
+  return structure::StateSelect::Default;
+}
+
+// Appends the variables and equations Pantelides added, with real expressions.
+void materialize(WorkingSystem& system, const structure::IndexReduction& reduction) {
+  for (int v = static_cast<int>(system.variables.size()); v < reduction.graph.num_variables; ++v) {
+    int integral = reduction.variable_integral[v];
+    if (integral < 0 || system.derivative_of(integral) != v)
+      internal_error("Pantelides appended a variable that is not a derivative");
+  }
+  for (int e = static_cast<int>(system.equations.size()); e < reduction.graph.num_equations; ++e) {
+    int integral = reduction.equation_integral[e];
+    const WorkEquation& source = system.equations[integral];
+    Expr derivative = symbolic::differentiate_time(source.residual, [&](symbolic::SymbolId s) -> Expr {
+      int v = system.find(s);
+      if (v < 0) return 0.0;  // a parameter
+      int d = reduction.variable_derivative[v];
+      if (d < 0) internal_error("no derivative variable for " + system.variables[v].name);
+      return Expr::symbol(system.variables[d].symbol);
+    });
+    system.equations.push_back({derivative, "d/dt of " + source.description, source.where});
+  }
+}
+
+}  // namespace
+
+IndexReductionResult reduce_index(WorkingSystem& system) {
+  structure::BipartiteGraph graph = incidence_graph(system);
+  std::vector<int> variable_derivative(system.variables.size(), structure::kNone);
+  for (std::size_t v = 0; v < system.variables.size(); ++v)
+    variable_derivative[v] = system.variables[v].derivative;
+
+  structure::IndexReduction reduction;
+  try {
+    reduction = structure::pantelides(graph, variable_derivative);
+  } catch (const structure::StructuralError& error) {
+    throw singularity_error("the model is structurally singular", system, error.diagnosis());
+  }
+  materialize(system, reduction);
+
+  IndexReductionResult result;
+  result.differentiated_equations = reduction.differentiated_equations;
+  result.structural_index = reduction.index;
+  result.is_dummy.assign(system.variables.size(), false);
+  if (reduction.differentiated_equations == 0) return result;
+
+  std::vector<structure::StateSelect> state_select;
+  for (const auto& v : system.variables) state_select.push_back(to_structure(v.state_select));
+  // Numeric Jacobian at the start values, for well-conditioned pivots.
+  auto start_value = [&](symbolic::SymbolId s) {
+    if (int v = system.find(s); v >= 0) return system.variables[v].start;
+    auto it = system.parameter_values.find(s);
+    return it == system.parameter_values.end() ? 0.0 : it->second;
+  };
+  auto jacobian = [&](const std::vector<int>& equations, const std::vector<int>& variables) {
+    std::vector<double> values(equations.size() * variables.size(), 0.0);
+    for (std::size_t i = 0; i < equations.size(); ++i) {
+      for (const auto& [symbol, partial] : symbolic::gradient(system.equations[equations[i]].residual)) {
+        int v = system.find(symbol);
+        for (std::size_t j = 0; j < variables.size(); ++j)
+          if (variables[j] == v) values[i * variables.size() + j] = symbolic::evaluate(partial, start_value);
+      }
+    }
+    return values;
+  };
+  structure::DummyDerivatives dummies;
+  try {
+    dummies = structure::select_dummy_derivatives(reduction, state_select, jacobian);
+  } catch (const structure::DummyDerivativeError& error) {
+    std::string names;
+    for (int v : error.variables()) names += (names.empty() ? "" : ", ") + system.variables[v].name;
+    throw ModelError(error.message() + " (variables: " + names + ")");
+  }
+  result.is_dummy = dummies.is_dummy;
+  result.is_dummy.resize(system.variables.size(), false);
+  result.dummy_derivatives = static_cast<int>(dummies.dummies.size());
+  return result;
+}
+
+}  // namespace causeway::analysis

@@ -1,0 +1,14 @@
+#pragma once
+// Turns a Dulmage–Mendelsohn diagnosis (integers) into a message a person can
+// act on: the over- and under-determined equations and variables by name,
+// component and netlist location.
+#include "core/analysis/working_system.hpp"
+#include "core/common/error.hpp"
+#include "core/structure/diagnostics.hpp"
+
+namespace causeway::analysis {
+
+ModelError singularity_error(const std::string& headline, const WorkingSystem& system,
+                             const structure::DulmageMendelsohn& diagnosis);
+
+}  // namespace causeway::analysis

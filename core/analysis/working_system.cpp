@@ -1,0 +1,89 @@
+#include "core/analysis/working_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.hpp"
+#include "core/symbolic/analysis.hpp"
+#include "core/symbolic/differentiate.hpp"
+#include "core/symbolic/print.hpp"
+
+namespace causeway::analysis {
+
+using symbolic::Expr;
+using symbolic::Op;
+
+int WorkingSystem::derivative_of(int v) {
+  if (variables[v].derivative >= 0) return variables[v].derivative;
+  WorkVariable d;
+  d.name = "der(" + variables[v].name + ")";
+  d.symbol = symbolic::new_symbol(d.name);
+  d.component = variables[v].component;
+  d.where = variables[v].where;
+  d.nominal = variables[v].nominal;
+  d.integral = v;
+  int k = static_cast<int>(variables.size());
+  variables.push_back(std::move(d));
+  variables[v].derivative = k;
+  index[variables[k].symbol] = k;
+  return k;
+}
+
+std::vector<int> WorkingSystem::incidence(const Expr& e) const {
+  std::vector<int> result;
+  for (symbolic::SymbolId s : symbolic::symbols_of(e))
+    if (int k = find(s); k >= 0) result.push_back(k);
+  std::sort(result.begin(), result.end());
+  result.erase(std::unique(result.begin(), result.end()), result.end());
+  return result;
+}
+
+double WorkingSystem::value_of_parameters(const Expr& e) const {
+  return symbolic::evaluate(e, [&](symbolic::SymbolId s) {
+    auto it = parameter_values.find(s);
+    if (it == parameter_values.end())
+      throw ModelError("'" + symbolic::symbol_name(s) + "' is not a parameter here");
+    return it->second;
+  });
+}
+
+Expr replace_derivatives(WorkingSystem& system, const Expr& e) {
+  if (!symbolic::contains_op(e, Op::Der)) return e;
+  return symbolic::rewrite(e, [&](const Expr& node) -> std::optional<Expr> {
+    if (node.op() != Op::Der) return std::nullopt;
+    // der(expr) = d expr / dt through the chain rule; parameters are constant.
+    return symbolic::differentiate_time(node.arg(0), [&](symbolic::SymbolId s) -> Expr {
+      int v = system.find(s);
+      if (v < 0) return 0.0;
+      return Expr::symbol(system.variables[system.derivative_of(v)].symbol);
+    });
+  });
+}
+
+WorkingSystem make_working_system(const flatten::FlatSystem& flat) {
+  WorkingSystem system;
+  for (const auto& p : flat.parameters) system.parameter_values[p.symbol] = p.value;
+  for (const auto& v : flat.variables) {
+    WorkVariable w;
+    w.symbol = v.symbol;
+    w.name = v.name;
+    if (v.start) {
+      w.start = system.value_of_parameters(*v.start);
+      w.has_start = true;
+    }
+    w.fixed = v.fixed;
+    if (v.nominal) w.nominal = std::abs(*v.nominal) > 0 ? std::abs(*v.nominal) : 1.0;
+    w.state_select = v.state_select;
+    w.component = v.component;
+    w.where = v.where;
+    system.index[w.symbol] = static_cast<int>(system.variables.size());
+    system.variables.push_back(std::move(w));
+  }
+  for (const auto& eq : flat.equations) {
+    Expr residual = replace_derivatives(system, eq.residual());
+    system.equations.push_back({residual, eq.describe(), eq.where});
+  }
+  return system;
+}
+
+}  // namespace causeway::analysis

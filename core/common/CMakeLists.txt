@@ -1,0 +1,1 @@
+causeway_library(causeway_common SOURCES source_location.cpp error.cpp)

@@ -1,0 +1,39 @@
+#pragma once
+// The initialization system at t0 as a square nonlinear problem over
+// x = [ y (all slots) ; y' (differential slots) ]:
+//   F(t0, y, y') = 0  and the initial conditions, with initial() true.
+#include "core/analysis/dae_form.hpp"
+#include "core/compile/input_layout.hpp"
+#include "core/compile/tape.hpp"
+#include "core/solve/dae_problem.hpp"
+
+namespace causeway::compile {
+
+class InitialProblem : public solve::NonlinearProblem {
+ public:
+  InitialProblem(const analysis::DaeForm& form, double start_time);
+
+  int size() const override { return static_cast<int>(unknown_inputs_.size()); }
+  bool residual(const double* x, double* r) override;
+  const solve::SparsityPattern& jacobian_pattern() const override { return pattern_; }
+  bool jacobian(const double* x, double* values) override;
+  std::string unknown_name(int k) const override;
+  std::string equation_name(int k) const override;
+
+  // Start guess from the start values; y' = 0.
+  std::vector<double> start_guess() const;
+  // Splits a solution into IDA's y and y' (algebraic y' = 0).
+  void split(const std::vector<double>& x, std::vector<double>& y, std::vector<double>& yp) const;
+
+ private:
+  void load(const double* x, std::vector<double>& memory) const;
+
+  const analysis::DaeForm& form_;
+  InputLayout layout_;
+  std::vector<std::uint32_t> unknown_inputs_;  // memory index of each unknown
+  Tape residual_tape_, jacobian_tape_;
+  std::vector<double> residual_memory_, jacobian_memory_;
+  solve::SparsityPattern pattern_;
+};
+
+}  // namespace causeway::compile

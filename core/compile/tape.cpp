@@ -1,0 +1,71 @@
+#include "core/compile/tape.hpp"
+
+#include "core/common/error.hpp"
+#include "core/symbolic/numeric.hpp"
+#include "core/symbolic/traversal.hpp"
+
+namespace causeway::compile {
+
+using symbolic::Expr;
+using symbolic::Op;
+
+void Tape::run(double* m) const {
+  for (const Instruction& i : code_) m[i.result] = symbolic::apply_op(i.op, m[i.a], m[i.b], m[i.c]);
+}
+
+std::vector<double> Tape::fresh_memory() const {
+  std::vector<double> memory(memory_size_, 0.0);
+  for (const auto& [index, value] : constants_) memory[index] = value;
+  return memory;
+}
+
+TapeBuilder::TapeBuilder(std::unordered_map<symbolic::SymbolId, std::uint32_t> inputs,
+                         std::uint32_t input_count, std::uint32_t time_input,
+                         std::uint32_t initial_input)
+    : inputs_(std::move(inputs)),
+      input_count_(input_count),
+      time_input_(time_input),
+      initial_input_(initial_input) {}
+
+Tape TapeBuilder::build(std::span<const Expr> outputs) const {
+  Tape tape;
+  std::vector<Expr> order = symbolic::post_order(outputs);
+  std::unordered_map<const symbolic::Node*, std::uint32_t> location;
+  location.reserve(order.size());
+  std::uint32_t next = input_count_;
+  for (const Expr& n : order) {
+    std::uint32_t where = 0;
+    switch (n.op()) {
+      case Op::Constant:
+        where = next++;
+        tape.constants_.emplace_back(where, n.value());
+        break;
+      case Op::Symbol: {
+        auto it = inputs_.find(n.symbol_id());
+        if (it == inputs_.end())
+          internal_error("tape: '" + symbolic::symbol_name(n.symbol_id()) + "' is not an input");
+        where = it->second;
+        break;
+      }
+      case Op::Time: where = time_input_; break;
+      case Op::Initial: where = initial_input_; break;
+      default: {
+        if (!symbolic::is_numeric(n.op()))
+          throw ModelError(std::string(symbolic::function_name(n.op())) +
+                           "() is not supported in continuous equations yet");
+        Instruction instruction{n.op(), next++, 0, 0, 0};
+        if (n.arity() > 0) instruction.a = location.at(n.arg(0).node());
+        if (n.arity() > 1) instruction.b = location.at(n.arg(1).node());
+        if (n.arity() > 2) instruction.c = location.at(n.arg(2).node());
+        tape.code_.push_back(instruction);
+        where = instruction.result;
+      }
+    }
+    location.emplace(n.node(), where);
+  }
+  for (const Expr& e : outputs) tape.outputs_.push_back(location.at(e.node()));
+  tape.memory_size_ = next;
+  return tape;
+}
+
+}  // namespace causeway::compile

@@ -1,0 +1,183 @@
+#include "core/flatten/connection_sets.hpp"
+
+#include <map>
+#include <numeric>
+
+#include "core/common/error.hpp"
+#include "core/symbolic/analysis.hpp"
+
+namespace causeway::flatten {
+namespace {
+
+using model::Component;
+using model::ConnectorRole;
+using model::Variable;
+using symbolic::Expr;
+
+struct Element {
+  Component* connector;
+  bool outside;  // the connector belongs to the scope that states the connection
+};
+
+class UnionFind {
+ public:
+  int add() {
+    parent_.push_back(static_cast<int>(parent_.size()));
+    return parent_.back();
+  }
+  int find(int x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void unite(int a, int b) { parent_[find(a)] = find(b); }
+
+ private:
+  std::vector<int> parent_;
+};
+
+std::string element_name(const Element& e) { return e.connector->path(); }
+
+// A balanced sum, so that 1e5 flows do not make a 1e5-deep expression.
+Expr balanced_sum(std::vector<Expr> terms) {
+  if (terms.empty()) return 0.0;
+  while (terms.size() > 1) {
+    std::vector<Expr> next;
+    for (std::size_t k = 0; k + 1 < terms.size(); k += 2) next.push_back(terms[k] + terms[k + 1]);
+    if (terms.size() % 2) next.push_back(terms.back());
+    terms.swap(next);
+  }
+  return terms[0];
+}
+
+void collect_scopes(Component& c, std::vector<Component*>& scopes,
+                    std::vector<Component*>& connectors) {
+  std::vector<Component*> stack{&c};
+  while (!stack.empty()) {
+    Component* x = stack.back();
+    stack.pop_back();
+    if (x->is_connector()) {
+      connectors.push_back(x);
+      continue;  // a connector's inner structure is its variables
+    }
+    scopes.push_back(x);
+    for (auto it = x->children().rbegin(); it != x->children().rend(); ++it)
+      stack.push_back(it->get());
+  }
+}
+
+void check_compatible(const Element& a, const Element& b, const SourceLocation& where) {
+  auto* ca = dynamic_cast<model::Connector*>(a.connector);
+  auto* cb = dynamic_cast<model::Connector*>(b.connector);
+  if (ca->compatibility_key() != cb->compatibility_key())
+    throw ModelError("cannot connect '" + element_name(a) + "' (" + a.connector->type_name() +
+                         ") to '" + element_name(b) + "' (" + b.connector->type_name() + ")",
+                     where);
+}
+
+void set_equations(const std::vector<Element>& set, const SourceLocation& where,
+                   std::vector<FlatEquation>& out) {
+  Component* first = set.front().connector;
+  for (const auto& variable : first->variables()) {
+    const std::string& name = variable->name;
+    std::vector<std::pair<const Variable*, const Element*>> members;
+    for (const Element& e : set) {
+      Variable* v = e.connector->find_variable(name);
+      if (!v) internal_error("compatible connectors differ in variables");
+      members.emplace_back(v, &e);
+    }
+    std::string set_text;
+    for (const Element& e : set) set_text += (set_text.empty() ? "" : ", ") + element_name(e);
+    if (variable->role == ConnectorRole::Flow) {
+      std::vector<Expr> terms;
+      for (auto& [v, e] : members) terms.push_back(e->outside ? -v->expr() : v->expr());
+      out.push_back({balanced_sum(terms), 0.0, "connection", where,
+                     "flows of {" + set_text + "} sum to zero"});
+      continue;
+    }
+    if (variable->role == ConnectorRole::Input || variable->role == ConnectorRole::Output) {
+      int sources = 0;
+      for (auto& [v, e] : members) {
+        bool drives = (v->role == ConnectorRole::Output) != e->outside;
+        sources += drives ? 1 : 0;
+      }
+      if (sources == 0)
+        throw ModelError("no output drives the inputs {" + set_text + "}", where);
+      if (sources > 1)
+        throw ModelError("inputs {" + set_text + "} are driven by " + std::to_string(sources) +
+                             " outputs; connect exactly one",
+                         where);
+    }
+    // Potentials (and signal values) are equal; one equation per extra member.
+    const Variable* reference = members.front().first;
+    for (std::size_t k = 1; k < members.size(); ++k) {
+      if (members[k].first == reference) continue;
+      out.push_back({reference->expr(), members[k].first->expr(), "connection", where,
+                     "potentials of {" + set_text + "} are equal"});
+    }
+  }
+}
+
+}  // namespace
+
+void connection_equations(Component& root, std::vector<FlatEquation>& equations) {
+  std::vector<Component*> scopes, connectors;
+  collect_scopes(root, scopes, connectors);
+
+  // Element ids: each connector has an inside id and, lazily, an outside id.
+  std::map<std::pair<Component*, bool>, int> ids;
+  std::vector<Element> elements;
+  std::vector<SourceLocation> first_mention;
+  UnionFind sets;
+  auto id_of = [&](Component* c, bool outside, const SourceLocation& where) {
+    auto [it, added] = ids.emplace(std::make_pair(c, outside), 0);
+    if (added) {
+      it->second = sets.add();
+      elements.push_back({c, outside});
+      first_mention.push_back(where);
+    }
+    return it->second;
+  };
+
+  for (Component* scope : scopes) {
+    for (const model::Connection& connection : scope->connections()) {
+      int first = -1;
+      for (Component* c : connection.connectors) {
+        if (!c->is_connector())
+          internal_error("connection to a non-connector " + c->path());
+        int id = id_of(c, c->parent() == scope, connection.where);
+        if (first < 0) {
+          first = id;
+        } else {
+          check_compatible(elements[first], elements[id], connection.where);
+          sets.unite(first, id);
+        }
+      }
+    }
+  }
+
+  std::map<int, std::vector<int>> members;
+  for (int id = 0; id < static_cast<int>(elements.size()); ++id) members[sets.find(id)].push_back(id);
+  for (auto& [root_id, ids_in_set] : members) {
+    std::vector<Element> set;
+    for (int id : ids_in_set) set.push_back(elements[id]);
+    set_equations(set, first_mention[ids_in_set.front()], equations);
+  }
+
+  // Unconnected inside connectors: flows zero; inputs must be driven.
+  for (Component* c : connectors) {
+    if (ids.count({c, false})) continue;
+    bool owned_by_root = c->parent() == &root;
+    for (const auto& v : c->variables()) {
+      if (v->role == ConnectorRole::Flow && !owned_by_root) {
+        equations.push_back({v->expr(), 0.0, "connection", c->where(),
+                             "unconnected flow " + c->path() + "." + v->name + " is zero"});
+      }
+      if (v->role == ConnectorRole::Input && !owned_by_root) {
+        throw ModelError("input '" + c->path() + "' is not connected to any output",
+                         c->parent() ? c->parent()->where() : SourceLocation{}, c->parent() ? c->parent()->path() : "");
+      }
+    }
+  }
+}
+
+}  // namespace causeway::flatten

@@ -1,0 +1,58 @@
+#pragma once
+// The flat DAE: what flatten/ produces and every later stage reads. Names are
+// hierarchical ("cell[3].C1.v"); every symbol is a parameter or a variable.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/source_location.hpp"
+#include "core/model/variable.hpp"
+#include "core/symbolic/expr.hpp"
+
+namespace causeway::flatten {
+
+struct FlatParameter {
+  symbolic::SymbolId symbol = 0;
+  std::string name;
+  std::string unit;
+  std::string description;
+  symbolic::Expr binding;  // over other parameters
+  double value = 0.0;      // the binding evaluated
+  SourceLocation where;
+};
+
+struct FlatVariable {
+  symbolic::SymbolId symbol = 0;
+  std::string name;
+  std::string unit;
+  std::optional<symbolic::Expr> start;  // over parameters
+  bool fixed = false;
+  std::optional<double> nominal;
+  model::StateSelect state_select = model::StateSelect::Default;
+  std::string component;  // path of the declaring component
+  SourceLocation where;
+};
+
+struct FlatEquation {
+  symbolic::Expr lhs, rhs;
+  std::string origin;    // component path, or "connection"
+  SourceLocation where;  // netlist location when known
+  std::string text;      // as written, when from a netlist
+
+  symbolic::Expr residual() const { return lhs - rhs; }
+  // For messages: "R1: v = R*i (rc.yaml:12:5)".
+  std::string describe() const;
+};
+
+struct FlatSystem {
+  std::string model_name;
+  std::vector<FlatParameter> parameters;
+  std::vector<FlatVariable> variables;
+  std::vector<FlatEquation> equations;
+  std::vector<FlatEquation> initial_equations;
+
+  // Modelica-like listing (used by `causeway flatten`).
+  std::string to_string() const;
+};
+
+}  // namespace causeway::flatten

@@ -1,0 +1,3 @@
+causeway_library(causeway_instantiate
+  SOURCES type_resolver.cpp scope.cpp instantiate.cpp
+  DEPENDS causeway_netlist causeway_model causeway_symbolic)

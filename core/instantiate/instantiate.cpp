@@ -1,0 +1,404 @@
+#include "core/instantiate/instantiate.hpp"
+
+#include <cmath>
+#include <functional>
+
+#include "core/common/error.hpp"
+#include "core/instantiate/scope.hpp"
+#include "core/instantiate/type_resolver.hpp"
+#include "core/model/registry.hpp"
+#include "core/netlist/evaluate.hpp"
+#include "core/netlist/expression_parser.hpp"
+#include "core/netlist/to_symbolic.hpp"
+#include "core/netlist/units.hpp"
+#include "core/netlist/value.hpp"
+
+namespace causeway::instantiate {
+namespace {
+
+using model::Component;
+using netlist::ModelDecl;
+using netlist::ValueSyntax;
+using symbolic::Expr;
+
+class Instantiator {
+ public:
+  Instantiator(const std::vector<ModelDecl>& imported, const std::vector<ParameterOverride>& overrides)
+      : imported_(imported), overrides_(overrides), used_(overrides.size(), false) {}
+
+  Instance run(const ModelDecl& top) {
+    Instance instance;
+    instance.model_name = top.name.value;
+    instance.description = top.description;
+    instance.file = top.file;
+    auto root = std::make_unique<Component>();
+    root->set_type_name(top.name.value);
+    root->set_where(top.where);
+    TypeScope scope{&top, nullptr, &imported_};
+    build_model(top, *root, scope, /*top_level=*/true, nullptr);
+    apply_component_overrides(*root);
+    instance.experiment = experiment(top, *root);
+    for (const auto& o : top.outputs) instance.outputs.push_back({o.value, o.where});
+    instance.component_count = count_components(*root) - 1;
+    instance.root = std::move(root);
+    return instance;
+  }
+
+ private:
+  // Declarations of a netlist model onto `target` (which may already hold a
+  // base type's declarations, for `extends`). `modifiers` come from the
+  // instantiating component, resolved in `outer`.
+  void build_model(const ModelDecl& decl, Component& target, const TypeScope& types, bool top_level,
+                   const std::function<void(Component&)>* apply_parameter_modifiers) {
+    Scope self(target, parameters_);
+    for (const auto& p : decl.parameters) {
+      auto& parameter = target.add_parameter(p.name.value, p.unit, Expr(0.0), p.description);
+      parameter.where = p.name.where;
+      if (p.type && p.type->value == "Integer") parameter.is_integer = true;
+      if (p.type && p.type->value == "Boolean") parameter.is_boolean = true;
+      parameters_.add(parameter);
+    }
+    for (const auto& p : decl.parameters) {
+      model::Parameter& parameter = *target.find_parameter(p.name.value);
+      if (top_level && bind_override(parameter, p.name.value)) continue;
+      if (p.value.kind == ValueSyntax::Kind::Null) {
+        parameter.binding = Expr(std::nan(""));  // must come from a modifier
+        continue;
+      }
+      // A parameter declared without a unit takes the unit its value is written in.
+      std::string unit = p.unit;
+      if (unit.empty() && p.value.kind == ValueSyntax::Kind::String && netlist::looks_like_quantity(p.value.text))
+        unit = netlist::parse_quantity(p.value.text, p.value.where).unit;
+      parameter.binding = value_in_scope(p.value, unit, self);
+    }
+    if (apply_parameter_modifiers) (*apply_parameter_modifiers)(target);
+    for (const auto& p : decl.parameters) {
+      const model::Parameter& parameter = *target.find_parameter(p.name.value);
+      if (parameter.binding.is_constant() && std::isnan(parameter.binding.value()))
+        throw ModelError("parameter '" + p.name.value + "' has no value; give one in the netlist" +
+                             std::string(top_level ? " or with --set " + p.name.value + "=VALUE" : " or as a modifier"),
+                         p.name.where, target.path());
+    }
+    for (const auto& v : decl.variables) {
+      model::VariableOptions options;
+      options.description = v.description;
+      if (v.fixed) options.fixed = v.fixed->value;
+      if (v.nominal) options.nominal = netlist::value_to_number(*v.nominal, v.unit, numeric_resolver(self));
+      if (v.state_select) options.state_select = model::parse_state_select(v.state_select->value, v.state_select->where);
+      auto& variable = target.add_variable(v.name.value, v.unit, options);
+      variable.where = v.name.where;
+      if (v.start) variable.start = value_in_scope(*v.start, v.unit, self);
+    }
+    for (const auto& c : decl.components) add_components(c, target, self, TypeScope{&decl, &types, &imported_});
+    for (const auto& c : decl.connectors) {
+      if (c.inner) {
+        target.expose_connector(c.name.value, connector_at(*c.inner, self));
+      } else {
+        ResolvedType t = resolve_type(c.type->value, c.type->where, TypeScope{&decl, &types, &imported_});
+        if (t.registry_name.empty())
+          throw ModelError("connector type '" + c.type->value + "' must be a library connector", c.type->where);
+        auto connector = model::Registry::global().create(t.registry_name);
+        if (!connector->is_connector())
+          throw ModelError("'" + t.registry_name + "' is not a connector type", c.type->where);
+        connector->set_where(c.name.where);
+        target.add_child(c.name.value, std::move(connector));
+      }
+    }
+    for (const auto& e : decl.equations) {
+      if (e.when)
+        throw ModelError("when equations are not supported yet (hybrid models come with events)", e.where,
+                         target.path());
+      target.add_equation(equation(*e.equation, self));
+    }
+    for (const auto& e : decl.initial) target.add_initial_equation(equation(e, self));
+    for (const auto& c : decl.connections) add_connections(c, self);
+  }
+
+  model::Equation equation(const netlist::EquationSyntax& e, const Scope& scope) {
+    auto resolve = [&](const netlist::ExprNode& n) { return scope.symbolic(n); };
+    return {netlist::to_symbolic(*e.lhs, resolve), netlist::to_symbolic(*e.rhs, resolve),
+            scope.component().path(), e.where, e.text};
+  }
+
+  netlist::NumericResolver numeric_resolver(const Scope& scope) {
+    return [&scope](const netlist::ExprNode& n) { return scope.numeric(n); };
+  }
+
+  Expr value_in_scope(const ValueSyntax& value, const std::string& unit, const Scope& scope) {
+    if (value.kind == ValueSyntax::Kind::List || value.kind == ValueSyntax::Kind::Mapping)
+      throw ModelError("a " + netlist::describe_kind(value.kind) +
+                           " is not a scalar value (vector, matrix and record parameters come with "
+                           "the multi-domain libraries)",
+                       value.where, scope.component().path());
+    netlist::ExprNodePtr node = netlist::value_expression(value, unit);
+    return netlist::to_symbolic(*node, [&](const netlist::ExprNode& n) {
+      Expr e = scope.symbolic(n);
+      if (e.is_symbol() && !parameters_.find(e.symbol_id()))
+        throw ModelError("'" + netlist::to_string(n) + "' is a variable; a parameter value may only "
+                         "use parameters", n.where, scope.component().path());
+      return e;
+    });
+  }
+
+  std::unique_ptr<Component> create(const netlist::ComponentDecl& decl, const Scope& outer,
+                                    const TypeScope& types) {
+    ResolvedType type = resolve_type(decl.type.value, decl.type.where, types);
+    // Modifiers of parameters apply before a netlist model builds its inner
+    // components, so counts inside it see them.
+    std::function<void(Component&)> apply = [&](Component& c) { apply_modifiers(decl, c, outer, false); };
+    std::unique_ptr<Component> component;
+    if (type.netlist_model) {
+      component = instantiate_netlist_model(*type.netlist_model, types, &apply);
+    } else {
+      const auto* entry = model::Registry::global().find(type.registry_name);
+      if (entry->is_partial)
+        throw ModelError("'" + type.registry_name + "' is a partial model: extend it in a sub-model "
+                         "(`extends:`) instead of instantiating it", decl.type.where);
+      component = model::Registry::global().create(type.registry_name);
+      apply(*component);
+    }
+    return component;
+  }
+
+  std::unique_ptr<Component> instantiate_netlist_model(const ModelDecl& m, const TypeScope& types,
+                                                       const std::function<void(Component&)>* apply) {
+    TypeScope own{&m, &types, &imported_};
+    std::unique_ptr<Component> component;
+    if (!m.extends.empty()) {
+      ResolvedType base = resolve_type(m.extends[0].type.value, m.extends[0].type.where, own);
+      if (base.netlist_model) {
+        component = instantiate_netlist_model(*base.netlist_model, own, nullptr);
+      } else {
+        component = model::Registry::global().create(base.registry_name);
+      }
+      netlist::ComponentDecl pseudo;
+      pseudo.modifiers = m.extends[0].modifiers;
+      for (std::size_t k = 1; k < m.extends.size(); ++k)
+        throw ModelError("only one `extends` is supported", m.extends[k].type.where);
+      Scope self(*component, parameters_);
+      component->set_type_name(m.name.value);
+      std::function<void(Component&)> both = [&](Component& c) {
+        apply_modifiers(pseudo, c, self, false);
+        if (apply) (*apply)(c);
+      };
+      build_model(m, *component, types, false, &both);
+      register_parameters(*component);
+      return component;
+    }
+    component = std::make_unique<Component>();
+    component->set_type_name(m.name.value);
+    if (!m.description.empty()) component->set_description(m.description);
+    build_model(m, *component, types, false, apply);
+    return component;
+  }
+
+  void add_components(const netlist::ComponentDecl& decl, Component& parent, const Scope& scope,
+                      const TypeScope& types) {
+    if (!decl.count) {
+      auto child = create(decl, scope, types);
+      child->set_where(decl.where);
+      register_parameters(*child);
+      parent.add_child(decl.name.value, std::move(child));
+      return;
+    }
+    netlist::ExprNodePtr count_expr = netlist::value_expression(*decl.count, "");
+    long count = netlist::evaluate_integer(*count_expr, numeric_resolver(scope));
+    if (count < 0) throw ModelError("count must not be negative (it is " + std::to_string(count) + ")", decl.count->where);
+    for (long k = 1; k <= count; ++k) {
+      auto child = create(decl, scope, types);
+      child->set_where(decl.where);
+      register_parameters(*child);
+      parent.add_child(decl.name.value + "[" + std::to_string(k) + "]", std::move(child));
+    }
+  }
+
+  // Library components declare parameters in their constructors: make them
+  // known for numeric evaluation (once per component).
+  void register_parameters(Component& c) {
+    std::vector<Component*> stack{&c};
+    while (!stack.empty()) {
+      Component* x = stack.back();
+      stack.pop_back();
+      for (const auto& p : x->parameters())
+        if (!parameters_.find(p->symbol)) parameters_.add(*p);
+      for (const auto& child : x->children()) stack.push_back(child.get());
+    }
+  }
+
+  // `dotted`: apply only modifiers of nested components ("R1.R") when true,
+  // only direct ones when false.
+  void apply_modifiers(const netlist::ComponentDecl& decl, Component& c, const Scope& outer, bool dotted) {
+    register_parameters(c);
+    for (const auto& m : decl.modifiers) apply_modifier(m, c, outer);
+  }
+
+  void apply_modifier(const netlist::ModifierSyntax& m, Component& c, const Scope& outer) {
+    Component* target = &c;
+    std::string key = m.name.value;
+    for (auto dot = key.find('.'); dot != std::string::npos; dot = key.find('.')) {
+      Component* next = target->find_child(key.substr(0, dot));
+      if (!next) unknown_member(*target, key.substr(0, dot), m.name.where);
+      target = next;
+      key = key.substr(dot + 1);
+    }
+    if (auto* p = target->find_parameter(key)) {
+      p->binding = value_in_scope(m.value, p->unit, outer);
+      p->where = m.name.where;
+      return;
+    }
+    if (auto* v = target->find_variable(key)) {
+      if (m.value.kind != ValueSyntax::Kind::Mapping)
+        throw ModelError("'" + key + "' is a variable: modify it with {start: ..., fixed: ..., "
+                         "nominal: ..., stateSelect: ...}", m.value.where, c.path());
+      for (const auto& [field, value] : m.value.fields) {
+        const std::string& f = field.value;
+        if (f == "start") v->start = value_in_scope(value, v->unit, outer);
+        else if (f == "fixed") v->fixed = boolean(value);
+        else if (f == "nominal") v->nominal = netlist::value_to_number(value, v->unit, numeric_resolver(outer));
+        else if (f == "stateSelect") v->state_select = model::parse_state_select(value.text, value.where);
+        else {
+          std::vector<std::string> valid{"start", "fixed", "nominal", "stateSelect"};
+          auto close = closest_names(f, valid);
+          throw ModelError("unknown attribute '" + f + "' of variable '" + key + "'; valid: start, fixed, nominal, stateSelect", field.where, c.path());
+        }
+      }
+      v->where = m.name.where;
+      return;
+    }
+    unknown_member(*target, key, m.name.where);
+  }
+
+  bool boolean(const ValueSyntax& v) {
+    if (v.kind != ValueSyntax::Kind::Boolean) throw ModelError("expected true or false", v.where);
+    return v.boolean;
+  }
+
+  [[noreturn]] void unknown_member(Component& c, const std::string& key, const SourceLocation& where) {
+    std::vector<std::string> members;
+    for (const auto& p : c.parameters()) members.push_back(p->name);
+    for (const auto& v : c.variables()) if (!v->name.empty()) members.push_back(v->name);
+    std::string valid;
+    for (const auto& n : members) valid += (valid.empty() ? "" : ", ") + n;
+    auto close = closest_names(key, c.member_names());
+    std::string hint;
+    for (const auto& n : close) hint += (hint.empty() ? "" : ", ") + n;
+    std::string type = c.type_name().substr(c.type_name().rfind('.') + 1);
+    throw ModelError("no parameter or variable '" + key + "'" + (hint.empty() ? "" : " (did you mean " + hint + "?)") +
+                         "; " + type + " has " + (valid.empty() ? "none" : valid),
+                     where, c.path());
+  }
+
+  Component& connector_at(const netlist::ConnectorRef& ref, const Scope& scope) {
+    Component& c = scope.component_at(*ref.path);
+    if (!c.is_connector()) {
+      std::vector<std::string> connectors;
+      for (const auto& child : c.children()) if (child->is_connector()) connectors.push_back(child->name());
+      std::string list;
+      for (const auto& n : connectors) list += (list.empty() ? "" : ", ") + ref.text + "." + n;
+      throw ModelError("'" + ref.text + "' is a component, not a connector" + (list.empty() ? "" : "; its connectors: " + list),
+                       ref.where, scope.component().path());
+    }
+    return c;
+  }
+
+  void add_connections(const netlist::ConnectionDecl& c, const Scope& scope) {
+    std::function<void(std::size_t, const Scope&)> expand = [&](std::size_t level, const Scope& s) {
+      if (level == c.loop.size()) {
+        model::Connection connection;
+        connection.where = c.where;
+        for (const auto& ref : c.connectors) connection.connectors.push_back(&connector_at(ref, s));
+        s.component().add_connection(std::move(connection));
+        return;
+      }
+      const auto& it = c.loop[level];
+      auto resolver = numeric_resolver(s);
+      long start = netlist::evaluate_integer(*it.start, resolver);
+      long stop = netlist::evaluate_integer(*it.stop, resolver);
+      long step = it.step ? netlist::evaluate_integer(*it.step, resolver) : 1;
+      if (step == 0) throw ModelError("a for range needs a non-zero step", it.where);
+      for (long i = start; step > 0 ? i <= stop : i >= stop; i += step)
+        expand(level + 1, s.with_loop_variable(it.variable, i));
+    };
+    expand(0, scope);
+  }
+
+  bool bind_override(model::Parameter& p, const std::string& name) {
+    for (std::size_t k = 0; k < overrides_.size(); ++k) {
+      if (overrides_[k].name != name) continue;
+      p.binding = Expr(override_value(overrides_[k], p.unit));
+      used_[k] = true;
+      return true;
+    }
+    return false;
+  }
+
+  double override_value(const ParameterOverride& o, const std::string& unit) {
+    try {
+      return netlist::quantity_to_si(o.value, unit);
+    } catch (const ModelError& e) {
+      throw ModelError("--set " + o.name + "=" + o.value + ": " + e.message());
+    }
+  }
+
+  void apply_component_overrides(Component& root) {
+    for (std::size_t k = 0; k < overrides_.size(); ++k) {
+      if (used_[k]) continue;
+      const auto& o = overrides_[k];
+      auto dot = o.name.rfind('.');
+      model::Component* owner = &root;
+      if (dot != std::string::npos) {
+        netlist::ExprNodePtr path = netlist::parse_expression(o.name.substr(0, dot), {});
+        owner = &Scope(root, parameters_).component_at(*path);
+      }
+      std::string key = dot == std::string::npos ? o.name : o.name.substr(dot + 1);
+      model::Parameter* p = owner->find_parameter(key);
+      if (!p) {
+        std::vector<std::string> names;
+        for (const auto& q : owner->parameters()) names.push_back(q->name);
+        auto close = closest_names(key, names);
+        std::string hint;
+        for (const auto& n : close) hint += (hint.empty() ? "" : ", ") + n;
+        throw ModelError("--set " + o.name + ": no parameter '" + key + "'" +
+                         (owner == &root ? " at the top level" : " in '" + owner->path() + "'") +
+                         (hint.empty() ? "" : "; did you mean " + hint + "?"));
+      }
+      p->binding = Expr(override_value(o, p->unit));
+    }
+  }
+
+  Experiment experiment(const ModelDecl& top, Component& root) {
+    Experiment e;
+    if (!top.experiment) return e;
+    Scope scope(root, parameters_);
+    auto number = [&](const std::optional<ValueSyntax>& v, const char* unit) -> std::optional<double> {
+      if (!v) return std::nullopt;
+      return netlist::value_to_number(*v, unit, numeric_resolver(scope));
+    };
+    e.start_time = number(top.experiment->start_time, "s");
+    e.stop_time = number(top.experiment->stop_time, "s");
+    e.interval = number(top.experiment->interval, "s");
+    e.tolerance = number(top.experiment->tolerance, "");
+    e.max_step = number(top.experiment->max_step, "s");
+    return e;
+  }
+
+  int count_components(const Component& c) {
+    int n = c.is_connector() ? 0 : 1;
+    for (const auto& child : c.children()) n += count_components(*child);
+    return n;
+  }
+
+  const std::vector<ModelDecl>& imported_;
+  const std::vector<ParameterOverride>& overrides_;
+  std::vector<bool> used_;
+  ParameterTable parameters_;
+};
+
+}  // namespace
+
+Instance instantiate(const ModelDecl& model, const std::vector<ModelDecl>& imported,
+                     const std::vector<ParameterOverride>& overrides) {
+  return Instantiator(imported, overrides).run(model);
+}
+
+}  // namespace causeway::instantiate

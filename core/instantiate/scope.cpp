@@ -1,0 +1,125 @@
+#include "core/instantiate/scope.hpp"
+
+#include "core/common/error.hpp"
+#include "core/netlist/evaluate.hpp"
+#include "core/symbolic/analysis.hpp"
+
+namespace causeway::instantiate {
+
+using symbolic::Expr;
+
+model::Parameter* ParameterTable::find(symbolic::SymbolId s) const {
+  auto it = by_symbol_.find(s);
+  return it == by_symbol_.end() ? nullptr : it->second;
+}
+
+double ParameterTable::value(const model::Parameter& p) const {
+  // Bindings chain through parameters only; a depth guard catches cycles.
+  struct Evaluator {
+    const ParameterTable& table;
+    int depth = 0;
+    double operator()(const model::Parameter& q) {
+      if (++depth > 1000)
+        throw ModelError("parameter bindings are circular (through '" + q.name + "')", q.where);
+      double v = symbolic::evaluate(q.binding, [&](symbolic::SymbolId s) {
+        model::Parameter* r = table.find(s);
+        if (!r)
+          throw ModelError("'" + symbolic::symbol_name(s) + "' is not a parameter; '" + q.name +
+                               "' must be known before the simulation",
+                           q.where);
+        return (*this)(*r);
+      });
+      --depth;
+      return v;
+    }
+  };
+  return Evaluator{*this}(p);
+}
+
+std::string Scope::part_name(const netlist::NamePart& part) const {
+  if (part.subscripts.empty()) return part.identifier;
+  std::string out = part.identifier + "[";
+  for (std::size_t k = 0; k < part.subscripts.size(); ++k) {
+    long index = netlist::evaluate_integer(*part.subscripts[k],
+                                           [&](const netlist::ExprNode& n) { return numeric(n); });
+    out += (k ? "," : "") + std::to_string(index);
+  }
+  return out + "]";
+}
+
+Scope::Target Scope::walk(const netlist::ExprNode& name) const {
+  model::Component* current = &component_;
+  Target target;
+  for (std::size_t k = 0; k < name.name.size(); ++k) {
+    const netlist::NamePart& part = name.name[k];
+    std::string key = part_name(part);
+    bool last = k + 1 == name.name.size();
+    if (last) {
+      if (auto* p = current->find_parameter(key)) return {nullptr, p, nullptr};
+      if (auto* v = current->find_variable(key)) return {nullptr, nullptr, v};
+    }
+    if (auto* child = current->find_child(key)) {
+      current = child;
+      continue;
+    }
+    std::string where_text = current == &component_ ? (component_.path().empty() ? "the model" : "'" + component_.path() + "'") : "'" + current->path() + "'";
+    std::vector<std::string> close = closest_names(key, current->member_names());
+    std::string hint;
+    for (const auto& c : close) hint += (hint.empty() ? "" : ", ") + c;
+    bool array_hint = !part.subscripts.empty() || current->find_child(part.identifier + "[1]");
+    throw ModelError("'" + key + "' is not declared in " + where_text +
+                         (hint.empty() ? "" : "; did you mean " + hint + "?") +
+                         (array_hint && part.subscripts.empty() ? " ('" + part.identifier + "' is an array: add an index)" : ""),
+                     part.where, component_.path());
+  }
+  target.component = current;
+  return target;
+}
+
+Expr Scope::symbolic(const netlist::ExprNode& name) const {
+  if (name.name.size() == 1 && name.name[0].subscripts.empty()) {
+    auto it = loop_.find(name.name[0].identifier);
+    if (it != loop_.end()) return Expr(static_cast<double>(it->second));
+  }
+  Target t = walk(name);
+  if (t.parameter) return t.parameter->expr();
+  if (t.variable) return t.variable->expr();
+  // A signal connector is its own value.
+  if (t.component->is_connector() && t.component->variables().size() == 1 &&
+      t.component->variables()[0]->name.empty())
+    return t.component->variables()[0]->expr();
+  std::string members;
+  for (const auto& n : t.component->member_names()) members += (members.empty() ? "" : ", ") + n;
+  throw ModelError("'" + netlist::to_string(name) + "' is a component, not a value" +
+                       (members.empty() ? "" : "; it has " + members),
+                   name.where, component_.path());
+}
+
+double Scope::numeric(const netlist::ExprNode& name) const {
+  if (name.name.size() == 1 && name.name[0].subscripts.empty()) {
+    auto it = loop_.find(name.name[0].identifier);
+    if (it != loop_.end()) return static_cast<double>(it->second);
+  }
+  Target t = walk(name);
+  if (t.parameter) return parameters_.value(*t.parameter);
+  throw ModelError("'" + netlist::to_string(name) + "' is not a parameter: only parameters may "
+                   "be used here (counts, ranges, subscripts, parameter values)",
+                   name.where, component_.path());
+}
+
+model::Component& Scope::component_at(const netlist::ExprNode& name) const {
+  Target t = walk(name);
+  if (!t.component)
+    throw ModelError("'" + netlist::to_string(name) + "' is a " +
+                         (t.parameter ? "parameter" : "variable") + ", not a connector",
+                     name.where, component_.path());
+  return *t.component;
+}
+
+Scope Scope::with_loop_variable(const std::string& name, long value) const {
+  auto loop = loop_;
+  loop[name] = value;
+  return Scope(component_, parameters_, std::move(loop));
+}
+
+}  // namespace causeway::instantiate

@@ -1,0 +1,3 @@
+causeway_library(causeway_model
+  SOURCES variable.cpp component.cpp registry.cpp
+  DEPENDS causeway_symbolic causeway_common)

@@ -1,0 +1,154 @@
+#include "core/model/component.hpp"
+
+#include "core/common/error.hpp"
+
+namespace causeway::model {
+namespace {
+std::string join(const std::string& prefix, const std::string& name) {
+  if (prefix.empty()) return name;
+  if (name.empty()) return prefix;
+  return prefix + "." + name;
+}
+}  // namespace
+
+std::string Component::path() const {
+  if (!parent_) return "";
+  return join(parent_->path(), name_);
+}
+
+Parameter* Component::find_parameter(const std::string& name) {
+  for (auto& p : parameters_)
+    if (p->name == name) return p.get();
+  return nullptr;
+}
+
+Variable* Component::find_variable(const std::string& name) {
+  for (auto& v : variables_)
+    if (v->name == name) return v.get();
+  return nullptr;
+}
+
+Component* Component::find_child(const std::string& name) {
+  for (auto& c : children_)
+    if (c->name_ == name) return c.get();
+  for (auto& [exposed, inner] : exposed_)
+    if (exposed == name) return inner;
+  return nullptr;
+}
+
+void Component::expose_connector(const std::string& name, Component& inner) {
+  if (find_parameter(name) || find_variable(name) || find_child(name))
+    throw ModelError("'" + name + "' is declared twice", {}, path());
+  exposed_.emplace_back(name, &inner);
+}
+
+std::vector<std::string> Component::member_names() const {
+  std::vector<std::string> names;
+  for (const auto& p : parameters_) names.push_back(p->name);
+  for (const auto& v : variables_)
+    if (!v->name.empty()) names.push_back(v->name);
+  for (const auto& c : children_) names.push_back(c->name_);
+  for (const auto& [exposed, inner] : exposed_) names.push_back(exposed);
+  return names;
+}
+
+Parameter& Component::add_parameter(const std::string& name, const std::string& unit,
+                                    Expr binding, const std::string& description) {
+  if (find_parameter(name) || find_variable(name) || find_child(name))
+    throw ModelError("'" + name + "' is declared twice", {}, path());
+  auto p = std::make_unique<Parameter>();
+  p->name = name;
+  p->symbol = symbolic::new_symbol(name);
+  p->unit = unit;
+  p->description = description;
+  p->binding = binding;
+  p->owner = this;
+  parameters_.push_back(std::move(p));
+  return *parameters_.back();
+}
+
+Variable& Component::add_variable(const std::string& name, const std::string& unit,
+                                  const VariableOptions& options) {
+  if ((!name.empty() && (find_parameter(name) || find_variable(name) || find_child(name))))
+    throw ModelError("'" + name + "' is declared twice", {}, path());
+  auto v = std::make_unique<Variable>();
+  v->name = name;
+  v->symbol = symbolic::new_symbol(name);
+  v->unit = unit;
+  v->description = options.description;
+  if (options.start) v->start = Expr(*options.start);
+  v->fixed = options.fixed;
+  v->nominal = options.nominal;
+  v->state_select = options.state_select;
+  v->owner = this;
+  variables_.push_back(std::move(v));
+  return *variables_.back();
+}
+
+Component& Component::add_child(const std::string& name, std::unique_ptr<Component> child) {
+  if (find_parameter(name) || find_variable(name) || find_child(name))
+    throw ModelError("'" + name + "' is declared twice", {}, path());
+  child->name_ = name;
+  child->parent_ = this;
+  children_.push_back(std::move(child));
+  return *children_.back();
+}
+
+void Component::collect_equations(Equations& eq) const {
+  std::size_t first = eq.list().size();
+  equations(eq);
+  std::string origin = path();
+  for (std::size_t k = first; k < eq.list().size(); ++k)
+    if (eq.list()[k].origin.empty()) eq.list()[k].origin = origin;
+  for (const Equation& e : extra_equations_) eq.add(e);
+}
+
+void Component::assign_names(const std::string& prefix) {
+  for (auto& p : parameters_) symbolic::rename_symbol(p->symbol, join(prefix, p->name));
+  for (auto& v : variables_) symbolic::rename_symbol(v->symbol, join(prefix, v->name));
+  for (auto& c : children_) c->assign_names(join(prefix, c->name_));
+}
+
+Expr Component::parameter(const std::string& name, const std::string& unit, double default_value,
+                          const std::string& description) {
+  return add_parameter(name, unit, Expr(default_value), description).expr();
+}
+
+Expr Component::integer_parameter(const std::string& name, long default_value,
+                                  const std::string& description) {
+  Parameter& p = add_parameter(name, "", Expr(static_cast<double>(default_value)), description);
+  p.is_integer = true;
+  return p.expr();
+}
+
+Expr Component::boolean_parameter(const std::string& name, bool default_value,
+                                  const std::string& description) {
+  Parameter& p = add_parameter(name, "", Expr(default_value ? 1.0 : 0.0), description);
+  p.is_boolean = true;
+  return p.expr();
+}
+
+Expr Component::variable(const std::string& name, const std::string& unit,
+                         const VariableOptions& options) {
+  return add_variable(name, unit, options).expr();
+}
+
+Expr Component::potential(const std::string& name, const std::string& unit) {
+  Variable& v = add_variable(name, unit);
+  v.role = ConnectorRole::Potential;
+  return v.expr();
+}
+
+Expr Component::flow(const std::string& name, const std::string& unit) {
+  Variable& v = add_variable(name, unit);
+  v.role = ConnectorRole::Flow;
+  return v.expr();
+}
+
+Expr Component::signal(ConnectorRole role, const std::string& unit) {
+  Variable& v = add_variable("", unit);
+  v.role = role;
+  return v.expr();
+}
+
+}  // namespace causeway::model

@@ -1,0 +1,144 @@
+#pragma once
+// A component declares its connectors, parameters, variables and
+// sub-components in its constructor and states its equations in one method
+// (Drake style, STYLE.md lesson 2). A library component reads like Modelica:
+//
+//   class Capacitor : public OnePort {
+//    public:
+//     Capacitor() { C = parameter("C", "F", 1.0, "Capacitance"); }
+//     void equations(Equations& eq) const override {
+//       OnePort::equations(eq);
+//       eq.add(C * der(v) == i);
+//     }
+//    private:
+//     Expr C;
+//   };
+//
+// Netlists extend any component at run time (extra parameters, variables,
+// equations, sub-components): a user-defined model is a Component too.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model/equation.hpp"
+#include "core/model/variable.hpp"
+
+namespace causeway::model {
+
+using symbolic::Expr;
+
+class Component;
+
+// A connect statement made in a component's scope: two or more connectors.
+struct Connection {
+  std::vector<Component*> connectors;
+  SourceLocation where;
+};
+
+class Component {
+ public:
+  Component() = default;
+  virtual ~Component() = default;
+  Component(const Component&) = delete;
+  Component& operator=(const Component&) = delete;
+
+  // The equations of this component alone (not of its sub-components).
+  // Overrides call their base's equations() first, as Modelica's extends does.
+  virtual void equations(Equations& eq) const {}
+  virtual bool is_connector() const { return false; }
+
+  // Identity in the instance tree.
+  const std::string& name() const { return name_; }
+  std::string path() const;  // "cell[3].R1"; "" for the root
+  Component* parent() const { return parent_; }
+  const std::string& type_name() const { return type_name_; }
+  void set_type_name(std::string type) { type_name_ = std::move(type); }
+  const std::string& description() const { return description_; }
+  void set_description(std::string text) { description_ = std::move(text); }
+  const SourceLocation& where() const { return where_; }
+  void set_where(SourceLocation where) { where_ = std::move(where); }
+
+  // Lookup by local name; nullptr when absent.
+  Parameter* find_parameter(const std::string& name);
+  Variable* find_variable(const std::string& name);
+  Component* find_child(const std::string& name);
+  const std::vector<std::unique_ptr<Parameter>>& parameters() const { return parameters_; }
+  const std::vector<std::unique_ptr<Variable>>& variables() const { return variables_; }
+  const std::vector<std::unique_ptr<Component>>& children() const { return children_; }
+  // Names valid as modifier keys (parameters and variables), for error hints.
+  std::vector<std::string> member_names() const;
+
+  // Run-time extension (netlist sub-models, `extends` with extra equations).
+  Parameter& add_parameter(const std::string& name, const std::string& unit, Expr binding,
+                           const std::string& description);
+  Variable& add_variable(const std::string& name, const std::string& unit,
+                         const VariableOptions& options = {});
+  Component& add_child(const std::string& name, std::unique_ptr<Component> child);
+  // A sub-model showing an inner connector outside under another name
+  // (`connectors: {p: R1.p}`): find_child(name) then gives the inner one.
+  void expose_connector(const std::string& name, Component& inner);
+  void add_equation(Equation equation) { extra_equations_.push_back(std::move(equation)); }
+  void add_initial_equation(Equation equation) { initial_equations_.push_back(std::move(equation)); }
+  // All equations of this component: equations() then the added ones.
+  void collect_equations(Equations& eq) const;
+  const std::vector<Equation>& initial_equations() const { return initial_equations_; }
+
+  // Connect statements made in this component's scope.
+  void add_connection(Connection connection) { connections_.push_back(std::move(connection)); }
+  const std::vector<Connection>& connections() const { return connections_; }
+
+  // Renames every symbol below this component after its place in the tree.
+  void assign_names(const std::string& prefix);
+
+ protected:
+  // Declarations for constructors. Each returns the symbol's expression.
+  Expr parameter(const std::string& name, const std::string& unit, double default_value,
+                 const std::string& description);
+  Expr integer_parameter(const std::string& name, long default_value,
+                         const std::string& description);
+  Expr boolean_parameter(const std::string& name, bool default_value,
+                         const std::string& description);
+  Expr variable(const std::string& name, const std::string& unit,
+                const VariableOptions& options = {});
+  Expr potential(const std::string& name, const std::string& unit);
+  Expr flow(const std::string& name, const std::string& unit);
+  // A connector whose value is the connector itself (RealInput u, RealOutput y).
+  Expr signal(ConnectorRole role, const std::string& unit);
+
+  void connect(Component& a, Component& b) { add_connection({{&a, &b}, {}}); }
+
+  template <class C>
+  C& component(const std::string& name) {
+    return static_cast<C&>(add_child(name, std::make_unique<C>()));
+  }
+  template <class C>
+  C& connector(const std::string& name) {
+    return component<C>(name);
+  }
+
+ private:
+  std::string name_;
+  std::string type_name_;
+  std::string description_;
+  SourceLocation where_;
+  Component* parent_ = nullptr;
+  std::vector<std::unique_ptr<Parameter>> parameters_;
+  std::vector<std::unique_ptr<Variable>> variables_;
+  std::vector<std::unique_ptr<Component>> children_;
+  std::vector<Equation> extra_equations_;
+  std::vector<Equation> initial_equations_;
+  std::vector<Connection> connections_;
+  std::vector<std::pair<std::string, Component*>> exposed_;
+};
+
+// Base of every connector type: only potential, flow or signal variables.
+class Connector : public Component {
+ public:
+  bool is_connector() const override { return true; }
+  // Connectors with equal keys may be connected (PositivePin with NegativePin,
+  // RealOutput with RealInput). Defaults to the type name.
+  virtual std::string compatibility_key() const { return type_name(); }
+};
+
+}  // namespace causeway::model

@@ -1,0 +1,148 @@
+#include "core/pipeline/pipeline.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/analysis/analyze.hpp"
+#include "core/common/error.hpp"
+#include "core/compile/compiled_dae.hpp"
+#include "core/compile/initial_problem.hpp"
+#include "core/compile/output_evaluator.hpp"
+#include "core/flatten/flatten.hpp"
+#include "core/instantiate/instantiate.hpp"
+#include "core/netlist/imports.hpp"
+#include "core/netlist/netlist_reader.hpp"
+#include "core/pipeline/output_selection.hpp"
+#include "core/solve/csv_writer.hpp"
+#include "core/solve/ida_integrator.hpp"
+#include "core/solve/newton.hpp"
+#include "core/symbolic/print.hpp"
+
+namespace causeway::pipeline {
+namespace {
+
+class Stopwatch {
+ public:
+  double lap() {
+    auto now = std::chrono::steady_clock::now();
+    double seconds = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return seconds;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// Writes one CSV row per output time from IDA's state.
+class CsvSink : public solve::OutputSink {
+ public:
+  CsvSink(solve::CsvWriter& writer, compile::OutputEvaluator& evaluator)
+      : writer_(writer), evaluator_(evaluator), values_(evaluator.size()) {}
+  void write(double t, const double* y, const double* yp) override {
+    evaluator_.evaluate(t, y, yp, values_.data());
+    writer_.write_row(t, values_);
+  }
+
+ private:
+  solve::CsvWriter& writer_;
+  compile::OutputEvaluator& evaluator_;
+  std::vector<double> values_;
+};
+
+}  // namespace
+
+BuiltModel build_model(const std::string& file, const std::vector<instantiate::ParameterOverride>& overrides,
+                       bool keep_raw) {
+  BuiltModel built;
+  Stopwatch clock;
+  netlist::ModelDecl decl = netlist::read_netlist_file(file);
+  std::vector<netlist::ModelDecl> imported = netlist::read_imports(decl);
+  built.timings.read = clock.lap();
+  built.instance = instantiate::instantiate(decl, imported, overrides);
+  built.timings.instantiate = clock.lap();
+  flatten::FlatSystem flat = flatten::flatten(*built.instance.root, built.instance.model_name);
+  for (const auto& v : flat.variables) built.declared.emplace_back(v.name, v.symbol);
+  if (keep_raw) built.raw = flat;
+  built.timings.flatten = clock.lap();
+  built.simplified = simplify::eliminate_aliases(std::move(flat));
+  built.timings.simplify = clock.lap();
+  built.form = analysis::analyze(built.simplified);
+  built.timings.analyze = clock.lap();
+  built.form.stats.components = built.instance.component_count;
+  // Derivatives of states are results too: der(x) after the variables.
+  for (const auto& slot : built.form.slots)
+    if (slot.differential) built.declared.emplace_back("der(" + slot.name + ")", slot.derivative);
+  return built;
+}
+
+SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
+  const analysis::DaeForm& form = model.form;
+  const instantiate::Experiment& experiment = model.instance.experiment;
+  solve::IntegrationOptions integration;
+  integration.start_time = options.start_time.value_or(experiment.start_time.value_or(0.0));
+  integration.stop_time = options.stop_time.value_or(experiment.stop_time.value_or(1.0));
+  integration.interval = options.interval.value_or(experiment.interval.value_or(0.0));
+  integration.relative_tolerance = options.tolerance.value_or(experiment.tolerance.value_or(1e-6));
+  integration.max_step = options.max_step.value_or(experiment.max_step.value_or(0.0));
+  integration.progress = options.progress;
+
+  // Outputs: command line, else netlist, else every declared variable.
+  std::vector<std::string> patterns = options.outputs;
+  if (patterns.empty())
+    for (const auto& o : model.instance.outputs) patterns.push_back(o.pattern);
+  std::vector<SelectedOutput> outputs = select_outputs(patterns, model.declared);
+
+  Stopwatch clock;
+  compile::CompiledDae dae(form);
+  compile::VariableExpressions expressions(form);
+  std::vector<symbolic::Expr> output_exprs;
+  std::vector<std::string> names;
+  for (const auto& o : outputs) {
+    output_exprs.push_back(expressions.of(o.symbol));
+    names.push_back(o.name);
+  }
+  compile::OutputEvaluator evaluator(form, output_exprs);
+  compile::InitialProblem initial(form, integration.start_time);
+  model.timings.compile = clock.lap();
+
+  std::vector<double> x = initial.start_guess();
+  solve::NewtonResult newton = solve::newton_solve(initial, x);
+  if (!newton.converged) {
+    std::string worst;
+    for (int e : newton.worst_equations) worst += "\n      " + initial.equation_name(e);
+    std::string singular;
+    for (int u : newton.singular_unknowns) singular += (singular.empty() ? "" : ", ") + initial.unknown_name(u);
+    throw ModelError("initialization failed: " + newton.failure +
+                     (singular.empty() ? "" : "; unknowns involved: " + singular) +
+                     (worst.empty() ? "" : "; largest residuals in:" + worst) +
+                     "\n  hint: give better start values or initial equations");
+  }
+  std::vector<double> y, yp;
+  initial.split(x, y, yp);
+  model.timings.initialize = clock.lap();
+
+  SimulationResult result;
+  result.output_file = options.output_file.empty() ? model.instance.model_name + ".csv" : options.output_file;
+  solve::CsvWriter writer(result.output_file, names);
+  CsvSink sink(writer, evaluator);
+  solve::IntegrationStats stats;
+  try {
+    stats = solve::integrate(dae, y, yp, integration, sink);
+  } catch (...) {
+    writer.flush();
+    model.timings.integrate = clock.lap();
+    throw;
+  }
+  writer.flush();
+  model.timings.integrate = clock.lap();
+  result.rows = stats.output_rows;
+  result.columns = static_cast<int>(names.size());
+  result.steps = stats.steps;
+  result.residual_evaluations = stats.residual_evaluations;
+  result.jacobian_evaluations = stats.jacobian_evaluations;
+  result.newton_iterations = newton.iterations;
+  return result;
+}
+
+}  // namespace causeway::pipeline

@@ -1,0 +1,1 @@
+causeway_library(causeway_simplify SOURCES aliases.cpp DEPENDS causeway_flatten causeway_symbolic)

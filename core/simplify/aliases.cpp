@@ -1,0 +1,205 @@
+#include "core/simplify/aliases.hpp"
+
+#include <unordered_map>
+#include <unordered_set>
+
+#include "core/common/error.hpp"
+#include "core/symbolic/analysis.hpp"
+#include "core/symbolic/traversal.hpp"
+
+namespace causeway::simplify {
+namespace {
+
+using symbolic::Expr;
+using symbolic::Op;
+using symbolic::SymbolId;
+
+// A signed term of a residual: coefficient ±1 times a variable, or a part
+// free of variables.
+struct Decomposition {
+  std::vector<std::pair<SymbolId, double>> variables;
+  Expr rest = 0.0;
+  bool simple = true;
+};
+
+// Splits a residual into ±variables plus a variable-free rest, giving up as
+// soon as it is not of that shape (or has more than two variables).
+Decomposition decompose(const Expr& residual, const std::unordered_set<SymbolId>& unknowns) {
+  Decomposition d;
+  std::vector<std::pair<Expr, double>> stack{{residual, 1.0}};
+  while (!stack.empty() && d.simple) {
+    auto [e, sign] = stack.back();
+    stack.pop_back();
+    switch (e.op()) {
+      case Op::Add: stack.push_back({e.arg(0), sign}); stack.push_back({e.arg(1), sign}); break;
+      case Op::Sub: stack.push_back({e.arg(0), sign}); stack.push_back({e.arg(1), -sign}); break;
+      case Op::Neg: stack.push_back({e.arg(0), -sign}); break;
+      case Op::Symbol:
+        if (unknowns.count(e.symbol_id())) {
+          d.variables.emplace_back(e.symbol_id(), sign);
+          if (d.variables.size() > 2) d.simple = false;
+          break;
+        }
+        [[fallthrough]];
+      default: {
+        for (SymbolId s : symbolic::symbols_of(e))
+          if (unknowns.count(s)) d.simple = false;
+        if (symbolic::contains_op(e, Op::Der) || symbolic::contains_op(e, Op::Pre) ||
+            symbolic::contains_op(e, Op::Time))
+          d.simple = false;
+        d.rest = sign > 0 ? d.rest + e : d.rest - e;
+      }
+    }
+  }
+  if (d.variables.size() == 2 && d.variables[0].first == d.variables[1].first) {
+    // a - a: no relation; a + a: a = -rest/2, not an alias form we take.
+    d.simple = false;
+  }
+  return d;
+}
+
+// Union-find over variables with parity: value(x) = parity(x) * value(root).
+class SignedClasses {
+ public:
+  explicit SignedClasses(std::size_t n) : parent_(n), parity_(n, 1.0) {
+    for (std::size_t k = 0; k < n; ++k) parent_[k] = k;
+  }
+  // Root and parity of x relative to it.
+  std::pair<std::size_t, double> find(std::size_t x) {
+    double p = 1.0;
+    std::size_t r = x;
+    while (parent_[r] != r) {
+      p *= parity_[r];
+      r = parent_[r];
+    }
+    // Path compression, keeping parities right.
+    double q = p;
+    while (parent_[x] != r) {
+      std::size_t next = parent_[x];
+      double step = parity_[x];
+      parent_[x] = r;
+      parity_[x] = q;
+      q *= step;
+      x = next;
+    }
+    return {r, p};
+  }
+  void attach(std::size_t child_root, std::size_t new_root, double parity) {
+    parent_[child_root] = new_root;
+    parity_[child_root] = parity;
+  }
+
+ private:
+  std::vector<std::size_t> parent_;
+  std::vector<double> parity_;
+};
+
+}  // namespace
+
+SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
+  const std::size_t n = flat.variables.size();
+  std::unordered_map<SymbolId, std::size_t> index;
+  std::unordered_set<SymbolId> unknowns;
+  for (std::size_t k = 0; k < n; ++k) {
+    index[flat.variables[k].symbol] = k;
+    unknowns.insert(flat.variables[k].symbol);
+  }
+
+  // Which variables occur differentiated: they make the best representatives.
+  std::vector<bool> differentiated(n, false);
+  for (const auto& eq : flat.equations)
+    for (const Expr& node : symbolic::post_order(std::vector<Expr>{eq.lhs, eq.rhs}))
+      if (node.op() == Op::Der)
+        for (SymbolId s : symbolic::symbols_of(node.arg(0)))
+          if (auto it = index.find(s); it != index.end()) differentiated[it->second] = true;
+  auto score = [&](std::size_t k) {
+    const auto& v = flat.variables[k];
+    int s = differentiated[k] ? 16 : 0;
+    if (v.state_select == model::StateSelect::Always) s += 8;
+    if (v.state_select == model::StateSelect::Prefer) s += 4;
+    if (v.fixed) s += 2;
+    if (v.start) s += 1;
+    return s;
+  };
+
+  SignedClasses classes(n);
+  std::vector<std::optional<Expr>> class_value(n);  // constant binding of a root
+  std::vector<bool> consumed(flat.equations.size(), false);
+
+  for (std::size_t e = 0; e < flat.equations.size(); ++e) {
+    Decomposition d = decompose(flat.equations[e].residual(), unknowns);
+    if (!d.simple || d.variables.empty()) continue;
+    auto [a, ca] = d.variables[0];
+    auto [ra, pa] = classes.find(index[a]);
+    if (d.variables.size() == 1) {
+      if (class_value[ra]) continue;  // already bound: keep the equation (redundant?)
+      // ca*a + rest = 0  →  a = -rest/ca  →  root = pa * a
+      class_value[ra] = Expr(pa / -ca) * d.rest;
+      consumed[e] = true;
+      continue;
+    }
+    if (!d.rest.is_constant(0.0)) continue;  // a = b + c is not an alias
+    auto [b, cb] = d.variables[1];
+    auto [rb, pb] = classes.find(index[b]);
+    // ca*a + cb*b = 0  →  a = -(cb/ca) b  →  pa*ra = -(cb/ca) pb*rb
+    double relation = -(cb / ca) * pa * pb;  // ra = relation * rb
+    if (ra == rb) {
+      if (relation == 1.0 || class_value[ra]) continue;  // redundant: leave it to diagnostics
+      class_value[ra] = Expr(0.0);  // x = -x
+      consumed[e] = true;
+      continue;
+    }
+    // Keep the better representative as root.
+    std::size_t keep = ra, drop = rb;
+    if (score(rb) > score(ra)) std::swap(keep, drop);
+    if (class_value[keep] && class_value[drop]) continue;  // both bound: keep the equation
+    classes.attach(drop, keep, relation);  // drop = relation * keep (relation is ±1)
+    if (class_value[drop]) class_value[keep] = Expr(relation) * *class_value[drop];
+    consumed[e] = true;
+  }
+
+  // Replacement of each eliminated variable, and attributes moved to roots.
+  std::unordered_map<SymbolId, Expr> replacement;
+  SimplifiedSystem out;
+  for (std::size_t k = 0; k < n; ++k) {
+    auto [root, parity] = classes.find(k);
+    Expr value;
+    if (class_value[root])
+      value = Expr(parity) * *class_value[root];
+    else if (root != k)
+      value = Expr(parity) * Expr::symbol(flat.variables[root].symbol);
+    else
+      continue;
+    auto& alias_var = flat.variables[k];
+    auto& root_var = flat.variables[root];
+    if (!class_value[root] && alias_var.start && (!root_var.start || (alias_var.fixed && !root_var.fixed))) {
+      root_var.start = Expr(parity) * *alias_var.start;
+      root_var.fixed = root_var.fixed || alias_var.fixed;
+    }
+    if (alias_var.nominal && (!root_var.nominal || *root_var.nominal < *alias_var.nominal))
+      root_var.nominal = alias_var.nominal;
+    if (alias_var.state_select > root_var.state_select) root_var.state_select = alias_var.state_select;
+    replacement.emplace(alias_var.symbol, value);
+    out.aliases.push_back({alias_var.symbol, alias_var.name, value});
+  }
+
+  for (std::size_t k = 0; k < n; ++k)
+    if (!replacement.count(flat.variables[k].symbol)) out.system.variables.push_back(flat.variables[k]);
+  for (std::size_t e = 0; e < flat.equations.size(); ++e) {
+    if (consumed[e]) continue;
+    auto eq = flat.equations[e];
+    eq.lhs = symbolic::substitute(eq.lhs, replacement);
+    eq.rhs = symbolic::substitute(eq.rhs, replacement);
+    out.system.equations.push_back(std::move(eq));
+  }
+  for (auto eq : flat.initial_equations) {
+    eq.lhs = symbolic::substitute(eq.lhs, replacement);
+    eq.rhs = symbolic::substitute(eq.rhs, replacement);
+    out.system.initial_equations.push_back(std::move(eq));
+  }
+  out.system.model_name = flat.model_name;
+  out.system.parameters = std::move(flat.parameters);
+  return out;
+}
+
+}  // namespace causeway::simplify

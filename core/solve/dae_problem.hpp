@@ -1,0 +1,50 @@
+#pragma once
+// What the solvers see of a model: an implicit DAE F(t, y, y') = 0 of size n
+// with a sparse iteration matrix of fixed pattern. compile/ implements it; the
+// solvers know nothing else about the model.
+#include <string>
+#include <vector>
+
+namespace causeway::solve {
+
+// Compressed sparse column pattern of an n×n matrix.
+struct SparsityPattern {
+  int size = 0;
+  std::vector<int> column_starts;  // size+1 entries
+  std::vector<int> row_indices;    // nonzeros, rows ascending within a column
+  int nonzeros() const { return static_cast<int>(row_indices.size()); }
+};
+
+class DaeProblem {
+ public:
+  virtual ~DaeProblem() = default;
+
+  virtual int size() const = 0;
+  // r = F(t, y, yp). Returns false when F cannot be evaluated there (a domain
+  // error such as sqrt of a negative number): the solver then retries smaller.
+  virtual bool residual(double t, const double* y, const double* yp, double* r) = 0;
+  // values = dF/dy + cj * dF/dyp, in the order of jacobian_pattern().
+  virtual const SparsityPattern& jacobian_pattern() const = 0;
+  virtual bool jacobian(double t, const double* y, const double* yp, double cj,
+                        double* values) = 0;
+  // 1.0 for a differential unknown (its derivative occurs), 0.0 for algebraic.
+  virtual std::vector<double> differential_ids() const = 0;
+  // Name of unknown k, for error messages.
+  virtual std::string unknown_name(int k) const = 0;
+  // Typical magnitude of unknown k (for absolute tolerances), > 0.
+  virtual double nominal(int k) const { return 1.0; }
+};
+
+// A square nonlinear system G(x) = 0 (consistent initialization).
+class NonlinearProblem {
+ public:
+  virtual ~NonlinearProblem() = default;
+  virtual int size() const = 0;
+  virtual bool residual(const double* x, double* r) = 0;
+  virtual const SparsityPattern& jacobian_pattern() const = 0;
+  virtual bool jacobian(const double* x, double* values) = 0;  // dG/dx
+  virtual std::string unknown_name(int k) const = 0;
+  virtual std::string equation_name(int k) const = 0;
+};
+
+}  // namespace causeway::solve

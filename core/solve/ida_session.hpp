@@ -1,0 +1,55 @@
+#pragma once
+// One IDA integration of a DaeProblem: owns the SUNDIALS context, the state
+// vectors, the sparse iteration matrix, the KLU linear solver and the IDA
+// memory, and frees them in reverse order. init() starts from a consistent
+// point; reinit() restarts from a new one (after an event changes the model).
+//
+// Every SUNDIALS call is checked and a failing flag is named in a SolverError.
+// The C callbacks never let an exception cross into SUNDIALS: they store its
+// message and return -1 (unrecoverable); a residual or Jacobian that cannot be
+// evaluated, or is not finite, returns 1 so that IDA retries with a smaller step.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/solve/dae_problem.hpp"
+#include "core/solve/ida_integrator.hpp"
+
+namespace causeway::solve {
+
+class IdaSession {
+ public:
+  // Tolerances, max_step and stop_time are taken from options; problem must
+  // outlive the session and have at least one unknown.
+  IdaSession(DaeProblem& problem, const IntegrationOptions& options);
+  ~IdaSession();
+  IdaSession(const IdaSession&) = delete;
+  IdaSession& operator=(const IdaSession&) = delete;
+
+  // Starts integrating at t0 from the consistent (y, yp); call once.
+  void init(double t0, const double* y, const double* yp);
+  // Restarts at t0 from a new consistent (y, yp), keeping the statistics.
+  void reinit(double t0, const double* y, const double* yp);
+  // IDA never steps past this time.
+  void set_stop_time(double stop_time);
+
+  // Integrates to t_out (IDA_NORMAL: IDA may step beyond and interpolates).
+  // Returns the time reached. Throws SolverError naming the IDA flag, the time
+  // of failure and the unknowns with the largest weighted local errors.
+  double advance_to(double t_out);
+
+  const double* y() const;   // state at the last time reached
+  const double* yp() const;  // its derivative
+  double current_time() const;
+  long steps() const;
+  IntegrationStats stats() const;  // output_rows is left 0
+
+  static constexpr long kMaxStepsPerOutput = 100000;
+  static constexpr std::size_t kSuspects = 5;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace causeway::solve

@@ -1,0 +1,24 @@
+#include "core/solve/solver_error.hpp"
+
+#include <fmt/format.h>
+
+namespace causeway::solve {
+namespace {
+
+std::string failure_message(double time, const std::string& reason,
+                            const std::vector<std::string>& suspects) {
+  std::string message = fmt::format("solver failed at t = {:.6g} s: {}", time, reason);
+  if (!suspects.empty())
+    message += fmt::format("; largest errors in: {}", fmt::join(suspects, ", "));
+  return message;
+}
+
+}  // namespace
+
+SolverError::SolverError(double time, std::string reason, std::vector<std::string> suspects)
+    : std::runtime_error(failure_message(time, reason, suspects)),
+      time(time),
+      reason(std::move(reason)),
+      suspects(std::move(suspects)) {}
+
+}  // namespace causeway::solve

@@ -1,0 +1,3 @@
+causeway_library(causeway_symbolic
+  SOURCES op.cpp expr.cpp traversal.cpp analysis.cpp differentiate.cpp print.cpp
+  DEPENDS causeway_common)

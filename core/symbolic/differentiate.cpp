@@ -1,0 +1,223 @@
+#include "core/symbolic/differentiate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "core/common/error.hpp"
+#include "core/symbolic/analysis.hpp"
+#include "core/symbolic/traversal.hpp"
+
+namespace causeway::symbolic {
+namespace {
+
+// Forward-mode chain rule over the DAG. `leaf` gives the derivative of
+// symbols and of time; everything else follows the textbook rules.
+Expr chain_rule(const Expr& root, const std::function<Expr(const Expr&)>& leaf) {
+  std::unordered_map<const Node*, Expr> d;
+  for (const Expr& n : post_order(root)) {
+    auto da = [&](std::size_t k) { return d.at(n.arg(k).node()); };
+    auto a = [&](std::size_t k) { return n.arg(k); };
+    Expr r;
+    switch (n.op()) {
+      case Op::Constant: r = 0.0; break;
+      case Op::Symbol: case Op::Time: r = leaf(n); break;
+      case Op::Add: r = da(0) + da(1); break;
+      case Op::Sub: r = da(0) - da(1); break;
+      case Op::Mul: r = da(0) * a(1) + a(0) * da(1); break;
+      case Op::Div: r = da(0) / a(1) - a(0) * da(1) / (a(1) * a(1)); break;
+      case Op::Neg: r = -da(0); break;
+      case Op::Pow:
+        if (da(1).is_constant(0.0))  // exponent constant in time or wrt
+          r = a(1) * pow(a(0), a(1) - 1.0) * da(0);
+        else
+          r = n * (da(1) * log(a(0)) + a(1) * da(0) / a(0));
+        break;
+      case Op::Sin: r = cos(a(0)) * da(0); break;
+      case Op::Cos: r = -(sin(a(0)) * da(0)); break;
+      case Op::Tan: r = da(0) / (cos(a(0)) * cos(a(0))); break;
+      case Op::Asin: r = da(0) / sqrt(1.0 - a(0) * a(0)); break;
+      case Op::Acos: r = -(da(0) / sqrt(1.0 - a(0) * a(0))); break;
+      case Op::Atan: r = da(0) / (1.0 + a(0) * a(0)); break;
+      case Op::Sinh: r = cosh(a(0)) * da(0); break;
+      case Op::Cosh: r = sinh(a(0)) * da(0); break;
+      case Op::Tanh: r = (1.0 - n * n) * da(0); break;
+      case Op::Exp: r = n * da(0); break;
+      case Op::Log: r = da(0) / a(0); break;
+      case Op::Log10: r = da(0) / (a(0) * std::log(10.0)); break;
+      case Op::Sqrt: r = da(0) / (2.0 * n); break;
+      case Op::Abs: r = Expr::create(Op::Sign, {a(0)}) * da(0); break;
+      case Op::Sign: case Op::Floor: case Op::Ceil: r = 0.0; break;
+      case Op::Atan2:  // d atan2(y, x) = (x dy - y dx) / (x^2 + y^2)
+        r = (a(1) * da(0) - a(0) * da(1)) / (a(0) * a(0) + a(1) * a(1));
+        break;
+      case Op::Min:
+        r = if_then_else(no_event(less(a(0), a(1))), da(0), da(1));
+        break;
+      case Op::Max:
+        r = if_then_else(no_event(greater(a(0), a(1))), da(0), da(1));
+        break;
+      case Op::Mod:
+        r = da(0) - Expr::create(Op::Floor, {a(0) / a(1)}) * da(1);
+        break;
+      case Op::Rem:  // trunc(x/y) is piecewise constant, like floor
+        r = da(0) - (a(0) - n) / a(1) * da(1);
+        break;
+      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
+      case Op::And: case Op::Or: case Op::Not: case Op::Initial: case Op::Sample:
+      case Op::Edge: case Op::Change: case Op::Pre:
+        r = 0.0;  // piecewise constant between events
+        break;
+      case Op::IfThenElse: r = if_then_else(a(0), da(1), da(2)); break;
+      case Op::NoEvent: r = no_event(da(0)); break;
+      case Op::Smooth:
+        r = Expr::create(Op::Smooth, {a(0).is_constant() && a(0).value() > 0 ? a(0) - 1.0 : a(0),
+                                      da(1)});
+        break;
+      case Op::Der:
+        internal_error("differentiate: der() must be replaced by derivative symbols first");
+    }
+    d.emplace(n.node(), r);
+  }
+  return d.at(root.node());
+}
+
+// Polynomial degree of e in v, capped at 2 ("non-linear"); 0 means free of v.
+int degree_in(const Expr& root, SymbolId v) {
+  std::unordered_map<const Node*, int> degree;
+  for (const Expr& n : post_order(root)) {
+    auto deg = [&](std::size_t k) { return degree.at(n.arg(k).node()); };
+    int g = 0;
+    switch (n.op()) {
+      case Op::Symbol: g = n.symbol_id() == v ? 1 : 0; break;
+      case Op::Add: case Op::Sub: g = std::max(deg(0), deg(1)); break;
+      case Op::Neg: g = deg(0); break;
+      case Op::Mul: g = std::min(2, deg(0) + deg(1)); break;
+      case Op::Div: g = deg(1) > 0 ? 2 : deg(0); break;
+      default:
+        for (std::size_t k = 0; k < n.arity(); ++k)
+          if (deg(k) > 0) g = 2;
+    }
+    degree.emplace(n.node(), g);
+  }
+  return degree.at(root.node());
+}
+
+}  // namespace
+
+Expr differentiate(const Expr& e, SymbolId wrt) {
+  return chain_rule(e, [wrt](const Expr& leaf) -> Expr {
+    return leaf.is_symbol() && leaf.symbol_id() == wrt ? 1.0 : 0.0;
+  });
+}
+
+Expr differentiate_time(const Expr& e, const std::function<Expr(SymbolId)>& derivative_of) {
+  return chain_rule(e, [&](const Expr& leaf) -> Expr {
+    return leaf.is_symbol() ? derivative_of(leaf.symbol_id()) : Expr(1.0);
+  });
+}
+
+std::optional<LinearSolution> solve_linear(const Expr& residual, SymbolId v) {
+  if (degree_in(residual, v) != 1) return std::nullopt;
+  Expr coefficient = differentiate(residual, v);
+  if (coefficient.is_constant(0.0)) return std::nullopt;
+  Expr rest = substitute(residual, {{v, Expr(0.0)}});
+  return LinearSolution{-rest / coefficient, coefficient};
+}
+
+}  // namespace causeway::symbolic
+
+namespace causeway::symbolic {
+namespace {
+
+// Partial derivatives of node n with respect to each of its arguments.
+std::vector<Expr> local_partials(const Expr& n) {
+  auto a = [&](std::size_t k) { return n.arg(k); };
+  switch (n.op()) {
+    case Op::Add: return {1.0, 1.0};
+    case Op::Sub: return {1.0, -1.0};
+    case Op::Mul: return {a(1), a(0)};
+    case Op::Div: return {1.0 / a(1), -(a(0) / (a(1) * a(1)))};
+    case Op::Neg: return {-1.0};
+    case Op::Pow:
+      if (a(1).is_constant()) return {a(1) * pow(a(0), a(1) - 1.0), 0.0};
+      return {a(1) * pow(a(0), a(1) - 1.0), n * log(a(0))};
+    case Op::Sin: return {cos(a(0))};
+    case Op::Cos: return {-sin(a(0))};
+    case Op::Tan: return {1.0 / (cos(a(0)) * cos(a(0)))};
+    case Op::Asin: return {1.0 / sqrt(1.0 - a(0) * a(0))};
+    case Op::Acos: return {-(1.0 / sqrt(1.0 - a(0) * a(0)))};
+    case Op::Atan: return {1.0 / (1.0 + a(0) * a(0))};
+    case Op::Sinh: return {cosh(a(0))};
+    case Op::Cosh: return {sinh(a(0))};
+    case Op::Tanh: return {1.0 - n * n};
+    case Op::Exp: return {n};
+    case Op::Log: return {1.0 / a(0)};
+    case Op::Log10: return {1.0 / (a(0) * std::log(10.0))};
+    case Op::Sqrt: return {0.5 / n};
+    case Op::Abs: return {Expr::create(Op::Sign, {a(0)})};
+    case Op::Atan2: {
+      Expr r2 = a(0) * a(0) + a(1) * a(1);
+      return {a(1) / r2, -(a(0) / r2)};
+    }
+    case Op::Min: {
+      Expr first = no_event(less(a(0), a(1)));
+      return {if_then_else(first, 1.0, 0.0), if_then_else(first, 0.0, 1.0)};
+    }
+    case Op::Max: {
+      Expr first = no_event(greater(a(0), a(1)));
+      return {if_then_else(first, 1.0, 0.0), if_then_else(first, 0.0, 1.0)};
+    }
+    case Op::Mod: return {1.0, -Expr::create(Op::Floor, {a(0) / a(1)})};
+    case Op::Rem: return {1.0, -((a(0) - n) / a(1))};
+    case Op::IfThenElse:
+      return {0.0, if_then_else(a(0), 1.0, 0.0), if_then_else(a(0), 0.0, 1.0)};
+    case Op::NoEvent: return {1.0};
+    case Op::Smooth: return {0.0, 1.0};
+    case Op::Der:
+      internal_error("gradient: der() must be replaced by derivative symbols first");
+    default:
+      return std::vector<Expr>(n.arity(), Expr(0.0));  // piecewise constant
+  }
+}
+
+}  // namespace
+
+std::vector<std::pair<SymbolId, Expr>> gradient(const Expr& e) {
+  std::vector<Expr> order = post_order(e);
+  std::unordered_map<const Node*, std::size_t> position;
+  position.reserve(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) position.emplace(order[k].node(), k);
+  std::vector<std::vector<Expr>> contributions(order.size());
+  contributions.back().push_back(1.0);
+  std::vector<std::pair<SymbolId, Expr>> result;
+  for (std::size_t k = order.size(); k-- > 0;) {
+    const Expr& n = order[k];
+    auto& terms = contributions[k];
+    if (terms.empty()) continue;
+    // Sum the adjoint contributions pairwise to keep the sum shallow.
+    while (terms.size() > 1) {
+      std::vector<Expr> next;
+      for (std::size_t j = 0; j + 1 < terms.size(); j += 2) next.push_back(terms[j] + terms[j + 1]);
+      if (terms.size() % 2) next.push_back(terms.back());
+      terms.swap(next);
+    }
+    Expr adjoint = terms[0];
+    if (adjoint.is_constant(0.0)) continue;
+    if (n.is_symbol()) {
+      result.emplace_back(n.symbol_id(), adjoint);
+      continue;
+    }
+    if (n.arity() == 0) continue;
+    std::vector<Expr> partials = local_partials(n);
+    for (std::size_t j = 0; j < n.arity(); ++j) {
+      if (partials[j].is_constant(0.0)) continue;
+      contributions[position.at(n.arg(j).node())].push_back(adjoint * partials[j]);
+    }
+  }
+  // First-occurrence order, as symbols_of gives.
+  std::reverse(result.begin(), result.end());
+  return result;
+}
+
+}  // namespace causeway::symbolic

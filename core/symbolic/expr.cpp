@@ -1,0 +1,201 @@
+#include "core/symbolic/expr.hpp"
+
+#include <bit>
+#include <cmath>
+#include <deque>
+#include <optional>
+#include <unordered_set>
+
+#include "core/common/error.hpp"
+#include "core/symbolic/node.hpp"
+#include "core/symbolic/numeric.hpp"
+
+namespace causeway::symbolic {
+namespace {
+
+struct NodeKeyHash {
+  std::size_t operator()(const Node* n) const {
+    std::size_t h = static_cast<std::size_t>(n->op) * 0x9E3779B97F4A7C15ull;
+    h ^= std::bit_cast<std::uint64_t>(n->value) + 0x9E3779B9 + (h << 6) + (h >> 2);
+    h ^= n->symbol + 0x9E3779B9 + (h << 6) + (h >> 2);
+    for (const Expr& a : n->args) h ^= a.hash() + 0x9E3779B9 + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+struct NodeKeyEqual {
+  bool operator()(const Node* x, const Node* y) const {
+    if (x->op != y->op || x->symbol != y->symbol || x->args.size() != y->args.size()) return false;
+    // Bitwise so that 0.0 and -0.0 (and NaNs) stay distinct nodes.
+    if (std::bit_cast<std::uint64_t>(x->value) != std::bit_cast<std::uint64_t>(y->value)) return false;
+    for (std::size_t k = 0; k < x->args.size(); ++k)
+      if (!x->args[k].same(y->args[k])) return false;
+    return true;
+  }
+};
+
+struct Pool {
+  std::deque<Node> storage;  // stable addresses; nodes live for the process
+  std::unordered_set<const Node*, NodeKeyHash, NodeKeyEqual> interned;
+  std::vector<std::string> symbol_names;
+};
+
+Pool& pool() {
+  static Pool instance;
+  return instance;
+}
+
+}  // namespace
+
+Expr Node::intern(Op op, double value, SymbolId symbol, std::span<const Expr> args) {
+  Node probe;
+  probe.op = op;
+  probe.value = value;
+  probe.symbol = symbol;
+  probe.args.assign(args.begin(), args.end());
+  auto& p = pool();
+  if (auto it = p.interned.find(&probe); it != p.interned.end()) return Expr(*it);
+  probe.serial = static_cast<std::uint32_t>(p.storage.size());
+  p.storage.push_back(std::move(probe));
+  const Node* stored = &p.storage.back();
+  p.interned.insert(stored);
+  return Expr(stored);
+}
+
+Expr::Expr() : Expr(constant(0.0)) {}
+Expr::Expr(double value) : Expr(constant(value)) {}
+
+Expr Expr::constant(double value) { return Node::intern(Op::Constant, value, 0, {}); }
+Expr Expr::symbol(SymbolId id) {
+  if (id >= pool().symbol_names.size()) internal_error("unknown symbol id");
+  return Node::intern(Op::Symbol, 0.0, id, {});
+}
+Expr Expr::time() { return Node::intern(Op::Time, 0.0, 0, {}); }
+
+Op Expr::op() const { return node_->op; }
+std::size_t Expr::arity() const { return node_->args.size(); }
+Expr Expr::arg(std::size_t i) const { return node_->args[i]; }
+std::span<const Expr> Expr::args() const { return node_->args; }
+double Expr::value() const { return node_->value; }
+SymbolId Expr::symbol_id() const { return node_->symbol; }
+
+namespace {
+
+// Light algebra applied at creation; returns nullopt when nothing applies.
+std::optional<Expr> simplify(Op op, std::span<const Expr> a) {
+  auto is = [](const Expr& e, double v) { return e.is_constant(v); };
+  switch (op) {
+    case Op::Add:
+      if (is(a[0], 0)) return a[1];
+      if (is(a[1], 0)) return a[0];
+      if (a[1].op() == Op::Neg) return a[0] - a[1].arg(0);
+      break;
+    case Op::Sub:
+      if (is(a[1], 0)) return a[0];
+      if (is(a[0], 0)) return -a[1];
+      if (a[0].same(a[1])) return Expr(0.0);
+      if (a[1].op() == Op::Neg) return a[0] + a[1].arg(0);
+      break;
+    case Op::Mul:
+      if (is(a[0], 0) || is(a[1], 0)) return Expr(0.0);
+      if (is(a[0], 1)) return a[1];
+      if (is(a[1], 1)) return a[0];
+      if (is(a[0], -1)) return -a[1];
+      if (is(a[1], -1)) return -a[0];
+      // Constants to the left, so 2*x and x*2 are one node.
+      if (a[1].is_constant() && !a[0].is_constant()) return a[1] * a[0];
+      break;
+    case Op::Div:
+      if (is(a[1], 1)) return a[0];
+      if (is(a[0], 0)) return Expr(0.0);
+      if (is(a[1], -1)) return -a[0];
+      break;
+    case Op::Neg:
+      if (a[0].op() == Op::Neg) return a[0].arg(0);
+      break;
+    case Op::Pow:
+      if (is(a[1], 1)) return a[0];
+      if (is(a[1], 0)) return Expr(1.0);
+      break;
+    case Op::IfThenElse:
+      if (a[0].is_constant()) return a[0].value() != 0.0 ? a[1] : a[2];
+      if (a[1].same(a[2])) return a[1];
+      break;
+    case Op::NoEvent:
+      if (a[0].is_constant() || a[0].is_symbol()) return a[0];
+      break;
+    default:
+      break;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Expr Expr::create(Op op, std::span<const Expr> args) {
+  int expected = symbolic::arity(op);
+  if (expected >= 0 && static_cast<std::size_t>(expected) != args.size())
+    internal_error("wrong number of arguments for an expression node");
+  if (op == Op::Constant || op == Op::Symbol || op == Op::Time)
+    internal_error("leaves are made with Expr::constant, Expr::symbol, Expr::time");
+  if (is_numeric(op) && !args.empty()) {
+    bool all_constant = true;
+    for (const Expr& e : args) all_constant = all_constant && e.is_constant();
+    if (all_constant) {
+      double v[3] = {0, 0, 0};
+      for (std::size_t k = 0; k < args.size() && k < 3; ++k) v[k] = args[k].value();
+      return constant(apply_op(op, v[0], v[1], v[2]));
+    }
+  }
+  if (auto simpler = simplify(op, args)) return *simpler;
+  return Node::intern(op, 0.0, 0, args);
+}
+
+Expr Expr::create(Op op, std::initializer_list<Expr> args) {
+  return create(op, std::span<const Expr>(args.begin(), args.size()));
+}
+
+SymbolId new_symbol(std::string name) {
+  auto& names = pool().symbol_names;
+  names.push_back(std::move(name));
+  return static_cast<SymbolId>(names.size() - 1);
+}
+const std::string& symbol_name(SymbolId id) { return pool().symbol_names.at(id); }
+void rename_symbol(SymbolId id, std::string name) { pool().symbol_names.at(id) = std::move(name); }
+std::size_t symbol_count() { return pool().symbol_names.size(); }
+
+Expr operator+(const Expr& a, const Expr& b) { return Expr::create(Op::Add, {a, b}); }
+Expr operator-(const Expr& a, const Expr& b) { return Expr::create(Op::Sub, {a, b}); }
+Expr operator*(const Expr& a, const Expr& b) { return Expr::create(Op::Mul, {a, b}); }
+Expr operator/(const Expr& a, const Expr& b) { return Expr::create(Op::Div, {a, b}); }
+Expr operator-(const Expr& a) { return Expr::create(Op::Neg, {a}); }
+Expr pow(const Expr& a, const Expr& b) { return Expr::create(Op::Pow, {a, b}); }
+Expr sin(const Expr& a) { return Expr::create(Op::Sin, {a}); }
+Expr cos(const Expr& a) { return Expr::create(Op::Cos, {a}); }
+Expr tan(const Expr& a) { return Expr::create(Op::Tan, {a}); }
+Expr asin(const Expr& a) { return Expr::create(Op::Asin, {a}); }
+Expr acos(const Expr& a) { return Expr::create(Op::Acos, {a}); }
+Expr atan(const Expr& a) { return Expr::create(Op::Atan, {a}); }
+Expr sinh(const Expr& a) { return Expr::create(Op::Sinh, {a}); }
+Expr cosh(const Expr& a) { return Expr::create(Op::Cosh, {a}); }
+Expr tanh(const Expr& a) { return Expr::create(Op::Tanh, {a}); }
+Expr exp(const Expr& a) { return Expr::create(Op::Exp, {a}); }
+Expr log(const Expr& a) { return Expr::create(Op::Log, {a}); }
+Expr log10(const Expr& a) { return Expr::create(Op::Log10, {a}); }
+Expr sqrt(const Expr& a) { return Expr::create(Op::Sqrt, {a}); }
+Expr abs(const Expr& a) { return Expr::create(Op::Abs, {a}); }
+Expr sign(const Expr& a) { return Expr::create(Op::Sign, {a}); }
+Expr atan2(const Expr& y, const Expr& x) { return Expr::create(Op::Atan2, {y, x}); }
+Expr min(const Expr& a, const Expr& b) { return Expr::create(Op::Min, {a, b}); }
+Expr max(const Expr& a, const Expr& b) { return Expr::create(Op::Max, {a, b}); }
+Expr der(const Expr& a) { return Expr::create(Op::Der, {a}); }
+Expr pre(const Expr& a) { return Expr::create(Op::Pre, {a}); }
+Expr no_event(const Expr& a) { return Expr::create(Op::NoEvent, {a}); }
+Expr if_then_else(const Expr& c, const Expr& t, const Expr& e) {
+  return Expr::create(Op::IfThenElse, {c, t, e});
+}
+Expr less(const Expr& a, const Expr& b) { return Expr::create(Op::Lt, {a, b}); }
+Expr less_equal(const Expr& a, const Expr& b) { return Expr::create(Op::Le, {a, b}); }
+Expr greater(const Expr& a, const Expr& b) { return Expr::create(Op::Gt, {a, b}); }
+Expr greater_equal(const Expr& a, const Expr& b) { return Expr::create(Op::Ge, {a, b}); }
+
+}  // namespace causeway::symbolic

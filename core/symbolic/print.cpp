@@ -1,0 +1,104 @@
+#include "core/symbolic/print.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <unordered_map>
+
+#include "core/symbolic/traversal.hpp"
+
+namespace causeway::symbolic {
+namespace {
+
+// Modelica precedence, loosest first.
+enum Precedence { kIf = 0, kOr, kAnd, kNot, kRelation, kAdditive, kMultiplicative, kUnary, kPower, kPrimary };
+
+Precedence precedence_of(const Expr& e) {
+  switch (e.op()) {
+    case Op::IfThenElse: return kIf;
+    case Op::Or: return kOr;
+    case Op::And: return kAnd;
+    case Op::Not: return kNot;
+    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne: return kRelation;
+    case Op::Add: case Op::Sub: return kAdditive;
+    case Op::Mul: case Op::Div: return kMultiplicative;
+    case Op::Neg: return kUnary;
+    case Op::Pow: return kPower;
+    case Op::Constant: return e.value() < 0 ? kUnary : kPrimary;
+    default: return kPrimary;
+  }
+}
+
+std::string_view infix(Op op) {
+  switch (op) {
+    case Op::Add: return " + ";
+    case Op::Sub: return " - ";
+    case Op::Mul: return "*";
+    case Op::Div: return "/";
+    case Op::Pow: return "^";
+    case Op::Lt: return " < ";
+    case Op::Le: return " <= ";
+    case Op::Gt: return " > ";
+    case Op::Ge: return " >= ";
+    case Op::Eq: return " == ";
+    case Op::Ne: return " <> ";
+    case Op::And: return " and ";
+    case Op::Or: return " or ";
+    default: return {};
+  }
+}
+
+}  // namespace
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return value > 0 ? "Inf" : "-Inf";
+  char buffer[64];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string to_modelica(const Expr& root) {
+  std::unordered_map<const Node*, std::string> text;
+  for (const Expr& n : post_order(root)) {
+    auto arg = [&](std::size_t k, Precedence needed) {
+      const std::string& s = text.at(n.arg(k).node());
+      return precedence_of(n.arg(k)) < needed ? "(" + s + ")" : s;
+    };
+    std::string s;
+    Precedence p = precedence_of(n);
+    switch (n.op()) {
+      case Op::Constant: s = format_number(n.value()); break;
+      case Op::Symbol: s = symbol_name(n.symbol_id()); break;
+      case Op::Time: s = "time"; break;
+      case Op::Neg: s = "-" + arg(0, kPower); break;
+      case Op::Not: s = "not " + arg(0, kRelation); break;
+      case Op::IfThenElse:
+        s = "if " + arg(0, kOr) + " then " + arg(1, kOr) + " else " + arg(2, kIf);
+        break;
+      case Op::Add: case Op::Mul: case Op::And: case Op::Or:
+        s = arg(0, p) + std::string(infix(n.op())) + arg(1, p);
+        break;
+      case Op::Sub: case Op::Div:  // left-associative: the right side needs tighter binding
+        s = arg(0, p) + std::string(infix(n.op())) + arg(1, Precedence(p + 1));
+        break;
+      case Op::Pow:
+        s = arg(0, kPrimary) + "^" + arg(1, kPrimary);
+        break;
+      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
+        s = arg(0, kAdditive) + std::string(infix(n.op())) + arg(1, kAdditive);
+        break;
+      default: {
+        s = std::string(function_name(n.op())) + "(";
+        for (std::size_t k = 0; k < n.arity(); ++k) {
+          if (k > 0) s += ", ";
+          s += text.at(n.arg(k).node());
+        }
+        s += ")";
+      }
+    }
+    text.emplace(n.node(), std::move(s));
+  }
+  return text.at(root.node());
+}
+
+}  // namespace causeway::symbolic

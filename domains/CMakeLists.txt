@@ -1,0 +1,8 @@
+# Connectors and partial bases per domain. An OBJECT library so every
+# registration in it is linked, referenced or not.
+add_library(causeway_domains OBJECT
+  electrical/interfaces.cpp
+  blocks/interfaces.cpp)
+target_include_directories(causeway_domains PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(causeway_domains PRIVATE ${CAUSEWAY_WARNINGS})
+target_link_libraries(causeway_domains PUBLIC causeway_model)

@@ -1,0 +1,43 @@
+#pragma once
+// Test harness for library components: one instance made through the
+// registry, its equations (with those of its connectors), and a residual
+// evaluator over values given by name ("v", "p.i", "der(v)", "R").
+// Parameters without a given value take their declared binding, so a test
+// that leaves them out checks the defaults.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model/component.hpp"
+
+namespace causeway::components::testing {
+
+class ComponentHarness {
+ public:
+  explicit ComponentHarness(const std::string& type_name);
+
+  model::Component& component() { return *component_; }
+  const std::vector<model::Equation>& equations() const { return equations_; }
+  const model::Parameter& parameter(const std::string& name);
+
+  // Unknowns and their counterparts in the Modelica balance rule: a model is
+  // balanced when equations = unknowns - flows and inputs of its connectors.
+  int unknown_count() const;
+  int connector_flow_and_input_count() const;
+
+  void set(const std::string& name, double value) { values_[name] = value; }
+  // Residual lhs - rhs of each equation at the set values and `time`.
+  std::vector<double> residuals(double time = 0.0) const;
+  // Largest |residual|.
+  double max_residual(double time = 0.0) const;
+
+ private:
+  double value_of(const std::string& name) const;
+
+  std::unique_ptr<model::Component> component_;
+  std::vector<model::Equation> equations_;
+  std::map<std::string, double> values_;
+};
+
+}  // namespace causeway::components::testing

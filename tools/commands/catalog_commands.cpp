@@ -1,0 +1,79 @@
+// `list` and `info`: what the component library holds, from the same
+// declarations the components make (nothing is written twice).
+#include <cstdio>
+
+#include "core/common/error.hpp"
+#include "core/model/registry.hpp"
+#include "core/pipeline/output_selection.hpp"
+#include "core/symbolic/print.hpp"
+#include "tools/commands/commands.hpp"
+
+namespace causeway::tools {
+
+int list_command(const std::string& pattern) {
+  const auto& registry = model::Registry::global();
+  int shown = 0;
+  for (const auto& name : registry.names()) {
+    bool match = pattern.empty() || name.find(pattern) != std::string::npos ||
+                 pipeline::glob_match(pattern, name);
+    if (!match) continue;
+    const auto* entry = registry.find(name);
+    std::printf("%-55s %s%s\n", name.c_str(), entry->is_partial ? "(partial) " : "",
+                entry->description.c_str());
+    ++shown;
+  }
+  if (shown == 0) std::fprintf(stderr, "no component type matches '%s'\n", pattern.c_str());
+  return 0;
+}
+
+int info_command(const std::string& type) {
+  const auto& registry = model::Registry::global();
+  std::string full = type;
+  if (!registry.find(full)) {
+    auto found = registry.lookup_suffix(type);
+    if (found.size() == 1) {
+      full = found[0];
+    } else if (found.empty()) {
+      std::vector<std::string> short_names;
+      for (const auto& n : registry.names()) short_names.push_back(n.substr(n.rfind('.') + 1));
+      std::string hint;
+      for (const auto& c : closest_names(type, short_names)) hint += (hint.empty() ? "" : ", ") + c;
+      throw ModelError("unknown type '" + type + "'" + (hint.empty() ? "" : "; did you mean " + hint + "?"));
+    } else {
+      std::string list;
+      for (const auto& f : found) list += "\n  " + f;
+      throw ModelError("'" + type + "' is ambiguous:" + list);
+    }
+  }
+  auto component = registry.create(full);
+  component->assign_names("");
+  std::printf("%s%s\n  %s\n", full.c_str(), registry.find(full)->is_partial ? " (partial)" : "",
+              component->description().c_str());
+  std::printf("connectors:\n");
+  bool any = false;
+  for (const auto& child : component->children())
+    if (child->is_connector()) {
+      std::printf("  %-12s %s\n", child->name().c_str(), child->type_name().c_str());
+      any = true;
+    }
+  if (!any) std::printf("  (none)\n");
+  std::printf("parameters:\n");
+  if (component->parameters().empty()) std::printf("  (none)\n");
+  for (const auto& p : component->parameters())
+    std::printf("  %-12s [%s] = %s  %s\n", p->name.c_str(), p->unit.empty() ? "1" : p->unit.c_str(),
+                symbolic::to_modelica(p->binding).c_str(), p->description.c_str());
+  std::printf("variables:\n");
+  for (const auto& v : component->variables())
+    std::printf("  %-12s [%s]  %s\n", v->name.empty() ? "(value)" : v->name.c_str(),
+                v->unit.empty() ? "1" : v->unit.c_str(), v->description.c_str());
+  if (!component->is_connector()) {
+    model::Equations eq;
+    component->collect_equations(eq);
+    std::printf("equations:\n");
+    for (const auto& e : eq.list())
+      std::printf("  %s = %s;\n", symbolic::to_modelica(e.lhs).c_str(), symbolic::to_modelica(e.rhs).c_str());
+  }
+  return 0;
+}
+
+}  // namespace causeway::tools
