@@ -70,14 +70,20 @@ void causalize(const WorkingSystem& system, const IndexReductionResult& reductio
       const WorkEquation& eq = system.equations[block.equations[k]];
       Expr residual = solved.empty() ? eq.residual : symbolic::substitute(eq.residual, solved);
       int v = block.variables[k];
-      if (block.equations.size() == 1 && !is_state_derivative(v)) {
+      if (block.equations.size() == 1) {
         SymbolId s = system.variables[v].symbol;
-        if (auto solution = symbolic::solve_linear(residual, s);
-            solution && safe_divisor(system, solution->coefficient)) {
+        auto solution = symbolic::solve_linear(residual, s);
+        if (solution && safe_divisor(system, solution->coefficient)) {
           solved.emplace(s, solution->value);
-          eliminated[v] = true;
-          form.assignments.push_back({s, system.variables[v].name, solution->value});
-          continue;
+          if (!is_state_derivative(v)) {
+            eliminated[v] = true;
+            form.assignments.push_back({s, system.variables[v].name, solution->value});
+            continue;
+          }
+          // der(x) stays IDA's y' with this residual defining it, but later
+          // equations use its explicit value: y' then enters F linearly, which
+          // keeps IDA's corrector well-behaved (der(x)^2 in a constraint
+          // would not converge from a poor y' prediction).
         }
       }
       kept_residuals.push_back(residual);

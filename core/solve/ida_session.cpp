@@ -153,6 +153,7 @@ struct IdaSession::Impl {
                 SUNSparseMatrix_IndexValues(matrix));
       double* values = SUNSparseMatrix_Data(matrix);
       if (!impl.problem.jacobian(t, impl.data(y), impl.data(yp), cj, values)) return 1;
+      SUNLinSol_KLUReInit(impl.linear_solver, matrix, pattern.nonzeros(), SUNKLU_REINIT_PARTIAL);
       return all_finite(values, pattern.row_indices.size()) ? 0 : 1;
     } catch (const std::exception& error) {
       impl.remember_failure("Jacobian", t, error.what());
