@@ -18,6 +18,7 @@ DaeForm analyze(const simplify::SimplifiedSystem& simplified) {
   form.aliases = simplified.aliases;
   causalize(system, reduction, form);
   add_initial_conditions(system, flat.initial_equations, form);
+  form.sources = std::move(system.sources);
 
   form.stats.flat_equations = static_cast<int>(flat.equations.size());
   form.stats.flat_unknowns = static_cast<int>(flat.variables.size());

@@ -59,10 +59,10 @@ void causalize(const WorkingSystem& system, const IndexReductionResult& reductio
   }
   std::vector<structure::Block> blocks = structure::blt_sort(graph, matching, unknown);
 
-  std::unordered_map<SymbolId, Expr> solved;  // eliminated variable → value
+  symbolic::SymbolMap<Expr> solved;  // eliminated variable → value
   std::vector<bool> eliminated(n, false);
   std::vector<Expr> kept_residuals;
-  std::vector<std::string> kept_descriptions;
+  std::vector<EquationOrigin> kept_origins;
   int largest_loop = 0;
   for (const auto& block : blocks) {
     largest_loop = std::max(largest_loop, static_cast<int>(block.equations.size()));
@@ -87,12 +87,12 @@ void causalize(const WorkingSystem& system, const IndexReductionResult& reductio
         }
       }
       kept_residuals.push_back(residual);
-      kept_descriptions.push_back(eq.description);
+      kept_origins.push_back(eq.origin);
     }
   }
 
   // Slots in declaration order: states, then the algebraic unknowns left.
-  std::unordered_map<SymbolId, int> slot_of;
+  symbolic::SymbolMap<int> slot_of;
   for (int v = 0; v < n; ++v) {
     if (eliminated[v] || (is_state_derivative(v) && !is_state(v))) continue;
     const WorkVariable& w = system.variables[v];
@@ -111,10 +111,10 @@ void causalize(const WorkingSystem& system, const IndexReductionResult& reductio
   for (Slot& slot : form.slots) {
     if (!slot.differential) continue;
     const WorkVariable& d = system.variables[system.variables[system.find(slot.symbol)].derivative];
-    if (slot_of.count(d.symbol)) {
+    if (slot_of.contains(d.symbol)) {
       slot.derivative = symbolic::new_symbol("der(" + slot.name + ")");
       kept_residuals.push_back(Expr::symbol(slot.derivative) - Expr::symbol(d.symbol));
-      kept_descriptions.push_back("der(" + slot.name + ") = " + d.name);
+      kept_origins.push_back(EquationOrigin{-1, 0, "der(" + slot.name + ") = " + d.name});
     } else {
       slot.derivative = d.symbol;
     }
@@ -122,7 +122,7 @@ void causalize(const WorkingSystem& system, const IndexReductionResult& reductio
   if (kept_residuals.size() != form.slots.size())
     internal_error("residual count differs from slot count after causalization");
   for (std::size_t k = 0; k < kept_residuals.size(); ++k)
-    form.residuals.push_back({kept_residuals[k], kept_descriptions[k]});
+    form.residuals.push_back({kept_residuals[k], kept_origins[k]});
 
   for (int v = 0; v < n; ++v) {
     const WorkVariable& w = system.variables[v];

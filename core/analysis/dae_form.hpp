@@ -25,9 +25,19 @@ struct Slot {
   double nominal = 1.0;
 };
 
+// Where an equation came from: a flat equation, differentiated `order`
+// times, or (source < 0) an equation the analysis made, told by `note`.
+// Described only when a message needs it: building 1e5 descriptions costs
+// more than the analysis itself.
+struct EquationOrigin {
+  int source = -1;
+  int order = 0;
+  std::string note;
+};
+
 struct Residual {
   symbolic::Expr expr;
-  std::string description;  // for messages: origin and equation
+  EquationOrigin origin;
 };
 
 struct Assignment {
@@ -65,10 +75,17 @@ struct DaeForm {
   std::vector<simplify::Alias> aliases;
   std::vector<InitialCondition> initial_conditions;  // as many as differential slots, once complete
   std::vector<std::string> notes;           // for the user (e.g. states fixed at start)
+  std::vector<flatten::FlatEquation> sources;  // the flat equations origins point at
   // Every variable name of the model with its defining symbol, in declaration
   // order, for output selection: slots, derivatives, assignments, aliases.
   std::vector<std::pair<std::string, symbolic::SymbolId>> declared_order;
   StructureStats stats;
+
+  // "R1: v = R*i (rc.yaml:12:5)", "d/dt of ...".
+  std::string describe(const EquationOrigin& origin) const;
 };
+
+std::string describe_origin(const EquationOrigin& origin,
+                            const std::vector<flatten::FlatEquation>& sources);
 
 }  // namespace causeway::analysis

@@ -15,7 +15,7 @@ using symbolic::Expr;
 structure::BipartiteGraph incidence_graph(const WorkingSystem& system) {
   structure::BipartiteGraph graph;
   graph.num_variables = static_cast<int>(system.variables.size());
-  for (const auto& eq : system.equations) graph.add_equation(system.incidence(eq.residual));
+  for (const auto& eq : system.equations) graph.add_equation(eq.incidence);
   return graph;
 }
 
@@ -49,7 +49,9 @@ void materialize(WorkingSystem& system, const structure::IndexReduction& reducti
       if (d < 0) internal_error("no derivative variable for " + system.variables[v].name);
       return Expr::symbol(system.variables[d].symbol);
     });
-    system.equations.push_back({derivative, "d/dt of " + source.description, source.where});
+    EquationOrigin origin = source.origin;
+    ++origin.order;
+    system.add_equation(derivative, origin);
   }
 }
 

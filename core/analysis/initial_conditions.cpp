@@ -17,11 +17,11 @@ using symbolic::SymbolId;
 void add_initial_conditions(WorkingSystem& system,
                             const std::vector<flatten::FlatEquation>& initial_equations,
                             DaeForm& form) {
-  std::unordered_map<SymbolId, Expr> solved;
+  symbolic::SymbolMap<Expr> solved;
   for (const auto& a : form.assignments) solved.emplace(a.symbol, a.value);
 
   // Unknowns of the initial system: every slot's y, then y' of differential slots.
-  std::unordered_map<SymbolId, int> unknown_of;
+  symbolic::SymbolMap<int> unknown_of;
   std::vector<bool> is_state_unknown;
   for (const Slot& s : form.slots) {
     unknown_of[s.symbol] = static_cast<int>(is_state_unknown.size());
@@ -40,8 +40,8 @@ void add_initial_conditions(WorkingSystem& system,
   }
   for (const auto& v : system.variables) {
     if (!v.fixed || !v.has_start) continue;
-    auto it = solved.find(v.symbol);
-    Expr value = it != solved.end() ? it->second : Expr::symbol(v.symbol);
+    const Expr* found = solved.find(v.symbol);
+    Expr value = found ? *found : Expr::symbol(v.symbol);
     conditions.push_back({value - v.start, v.name + " = " + symbolic::format_number(v.start) +
                                                " (fixed start value)", false});
   }
@@ -49,7 +49,7 @@ void add_initial_conditions(WorkingSystem& system,
   auto incidence = [&](const Expr& e) {
     std::vector<int> vars;
     for (SymbolId s : symbolic::symbols_of(e))
-      if (auto it = unknown_of.find(s); it != unknown_of.end()) vars.push_back(it->second);
+      if (const int* u = unknown_of.find(s)) vars.push_back(*u);
     std::sort(vars.begin(), vars.end());
     vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
     return vars;

@@ -8,7 +8,7 @@ constexpr std::size_t kListed = 12;  // beyond this, a count
 std::string list_equations(const WorkingSystem& system, const std::vector<int>& equations) {
   std::string out;
   for (std::size_t k = 0; k < equations.size() && k < kListed; ++k)
-    out += "\n      " + system.equations[equations[k]].description;
+    out += "\n      " + system.describe(system.equations[equations[k]]);
   if (equations.size() > kListed)
     out += "\n      ... and " + std::to_string(equations.size() - kListed) + " more";
   return out;
@@ -38,8 +38,7 @@ ModelError singularity_error(const std::string& headline, const WorkingSystem& s
     if (!d.overdetermined_variables.empty())
       message += " (" + list_variables(system, d.overdetermined_variables) + ")";
     message += ":" + list_equations(system, d.overdetermined_equations);
-    const auto& first = system.equations[d.overdetermined_equations.front()];
-    where = first.where;
+    where = system.where(system.equations[d.overdetermined_equations.front()]);
   }
   if (!d.underdetermined_variables.empty()) {
     message += "\n  under-determined: " + std::to_string(d.underdetermined_variables.size()) +

@@ -79,11 +79,25 @@ WorkingSystem make_working_system(const flatten::FlatSystem& flat) {
     system.index[w.symbol] = static_cast<int>(system.variables.size());
     system.variables.push_back(std::move(w));
   }
-  for (const auto& eq : flat.equations) {
-    Expr residual = replace_derivatives(system, eq.residual());
-    system.equations.push_back({residual, eq.describe(), eq.where});
+  system.sources = flat.equations;
+  for (std::size_t k = 0; k < flat.equations.size(); ++k) {
+    Expr residual = replace_derivatives(system, flat.equations[k].residual());
+    system.add_equation(residual, EquationOrigin{static_cast<int>(k), 0, {}});
   }
   return system;
+}
+
+std::string describe_origin(const EquationOrigin& origin,
+                            const std::vector<flatten::FlatEquation>& sources) {
+  std::string text;
+  for (int k = 0; k < origin.order; ++k) text += "d/dt of ";
+  if (origin.source >= 0) text += sources[origin.source].describe();
+  if (!origin.note.empty()) text += origin.note;
+  return text;
+}
+
+std::string DaeForm::describe(const EquationOrigin& origin) const {
+  return describe_origin(origin, sources);
 }
 
 }  // namespace causeway::analysis

@@ -6,9 +6,11 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/analysis/dae_form.hpp"
 #include "core/flatten/flat_system.hpp"
 #include "core/model/variable.hpp"
 #include "core/symbolic/expr.hpp"
+#include "core/symbolic/symbol_map.hpp"
 
 namespace causeway::analysis {
 
@@ -28,25 +30,35 @@ struct WorkVariable {
 
 struct WorkEquation {
   symbolic::Expr residual;
-  std::string description;
-  SourceLocation where;
+  EquationOrigin origin;
+  std::vector<int> incidence;  // variable indices in `residual`, sorted
 };
 
 struct WorkingSystem {
   std::vector<WorkVariable> variables;
   std::vector<WorkEquation> equations;
-  std::unordered_map<symbolic::SymbolId, int> index;  // variable symbol → index
+  symbolic::SymbolMap<int> index;  // variable symbol → index
   std::unordered_map<symbolic::SymbolId, double> parameter_values;
+  std::vector<flatten::FlatEquation> sources;  // what WorkEquation::origin points at
 
   int find(symbolic::SymbolId s) const {
-    auto it = index.find(s);
-    return it == index.end() ? -1 : it->second;
+    const int* k = index.find(s);
+    return k ? *k : -1;
   }
   // The derivative variable of `v`, created ("der(name)") when missing.
   int derivative_of(int v);
   // Variable indices occurring in an expression.
   std::vector<int> incidence(const symbolic::Expr& e) const;
+  // Appends an equation with its incidence computed once.
+  void add_equation(symbolic::Expr residual, EquationOrigin origin) {
+    std::vector<int> variables = incidence(residual);
+    equations.push_back({residual, std::move(origin), std::move(variables)});
+  }
   double value_of_parameters(const symbolic::Expr& e) const;
+  std::string describe(const WorkEquation& e) const { return describe_origin(e.origin, sources); }
+  SourceLocation where(const WorkEquation& e) const {
+    return e.origin.source >= 0 ? sources[e.origin.source].where : SourceLocation{};
+  }
 };
 
 // Builds the working system from the simplified flat system: starts

@@ -71,7 +71,7 @@ std::string InitialProblem::unknown_name(int k) const {
 
 std::string InitialProblem::equation_name(int k) const {
   const int n = static_cast<int>(form_.residuals.size());
-  if (k < n) return form_.residuals[k].description;
+  if (k < n) return form_.describe(form_.residuals[k].origin);
   return "initial condition " + form_.initial_conditions[k - n].description;
 }
 

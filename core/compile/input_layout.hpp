@@ -12,7 +12,7 @@ namespace causeway::compile {
 struct InputLayout {
   std::uint32_t slots = 0;       // n
   std::uint32_t parameters = 0;  // p
-  std::unordered_map<symbolic::SymbolId, std::uint32_t> index;
+  symbolic::SymbolMap<std::uint32_t> index;
 
   std::uint32_t y(std::uint32_t k) const { return k; }
   std::uint32_t yp(std::uint32_t k) const { return slots + k; }

@@ -16,8 +16,8 @@ VariableExpressions::VariableExpressions(const analysis::DaeForm& form) {
 }
 
 Expr VariableExpressions::of(symbolic::SymbolId symbol) const {
-  auto it = replacement_.find(symbol);
-  return it == replacement_.end() ? Expr::symbol(symbol) : it->second;
+  const Expr* found = replacement_.find(symbol);
+  return found ? *found : Expr::symbol(symbol);
 }
 
 OutputEvaluator::OutputEvaluator(const analysis::DaeForm& form, const std::vector<Expr>& outputs)

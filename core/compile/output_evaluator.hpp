@@ -7,6 +7,7 @@
 #include "core/analysis/dae_form.hpp"
 #include "core/compile/input_layout.hpp"
 #include "core/compile/tape.hpp"
+#include "core/symbolic/symbol_map.hpp"
 
 namespace causeway::compile {
 
@@ -30,7 +31,7 @@ class VariableExpressions {
   symbolic::Expr of(symbolic::SymbolId symbol) const;
 
  private:
-  std::unordered_map<symbolic::SymbolId, symbolic::Expr> replacement_;
+  symbolic::SymbolMap<symbolic::Expr> replacement_;
 };
 
 }  // namespace causeway::compile

@@ -19,7 +19,7 @@ std::vector<double> Tape::fresh_memory() const {
   return memory;
 }
 
-TapeBuilder::TapeBuilder(std::unordered_map<symbolic::SymbolId, std::uint32_t> inputs,
+TapeBuilder::TapeBuilder(symbolic::SymbolMap<std::uint32_t> inputs,
                          std::uint32_t input_count, std::uint32_t time_input,
                          std::uint32_t initial_input)
     : inputs_(std::move(inputs)),
@@ -29,11 +29,11 @@ TapeBuilder::TapeBuilder(std::unordered_map<symbolic::SymbolId, std::uint32_t> i
 
 Tape TapeBuilder::build(std::span<const Expr> outputs) const {
   Tape tape;
-  std::vector<Expr> order = symbolic::post_order(outputs);
-  std::unordered_map<const symbolic::Node*, std::uint32_t> location;
-  location.reserve(order.size());
+  symbolic::Linearized dag = symbolic::linearize(outputs);
+  std::vector<std::uint32_t> location(dag.nodes.size());
   std::uint32_t next = input_count_;
-  for (const Expr& n : order) {
+  for (std::size_t i = 0; i < dag.nodes.size(); ++i) {
+    const Expr& n = dag.nodes[i];
     std::uint32_t where = 0;
     switch (n.op()) {
       case Op::Constant:
@@ -41,10 +41,10 @@ Tape TapeBuilder::build(std::span<const Expr> outputs) const {
         tape.constants_.emplace_back(where, n.value());
         break;
       case Op::Symbol: {
-        auto it = inputs_.find(n.symbol_id());
-        if (it == inputs_.end())
+        const std::uint32_t* input = inputs_.find(n.symbol_id());
+        if (!input)
           internal_error("tape: '" + symbolic::symbol_name(n.symbol_id()) + "' is not an input");
-        where = it->second;
+        where = *input;
         break;
       }
       case Op::Time: where = time_input_; break;
@@ -54,16 +54,16 @@ Tape TapeBuilder::build(std::span<const Expr> outputs) const {
           throw ModelError(std::string(symbolic::function_name(n.op())) +
                            "() is not supported in continuous equations yet");
         Instruction instruction{n.op(), next++, 0, 0, 0};
-        if (n.arity() > 0) instruction.a = location.at(n.arg(0).node());
-        if (n.arity() > 1) instruction.b = location.at(n.arg(1).node());
-        if (n.arity() > 2) instruction.c = location.at(n.arg(2).node());
+        if (n.arity() > 0) instruction.a = location[dag.arguments[i][0]];
+        if (n.arity() > 1) instruction.b = location[dag.arguments[i][1]];
+        if (n.arity() > 2) instruction.c = location[dag.arguments[i][2]];
         tape.code_.push_back(instruction);
         where = instruction.result;
       }
     }
-    location.emplace(n.node(), where);
+    location[i] = where;
   }
-  for (const Expr& e : outputs) tape.outputs_.push_back(location.at(e.node()));
+  for (std::uint32_t root : dag.roots) tape.outputs_.push_back(location[root]);
   tape.memory_size_ = next;
   return tape;
 }

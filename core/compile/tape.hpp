@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/symbolic/expr.hpp"
+#include "core/symbolic/symbol_map.hpp"
 
 namespace causeway::compile {
 
@@ -42,14 +43,14 @@ class TapeBuilder {
  public:
   // `inputs`: symbol → memory index (< input_count). `time_input` and
   // `initial_input` are the memory indices of time and of the initial() flag.
-  TapeBuilder(std::unordered_map<symbolic::SymbolId, std::uint32_t> inputs, std::uint32_t input_count,
+  TapeBuilder(symbolic::SymbolMap<std::uint32_t> inputs, std::uint32_t input_count,
               std::uint32_t time_input, std::uint32_t initial_input);
   // ModelError when an expression uses something a tape cannot evaluate
   // (a symbol that is not an input, or pre()/sample() before events exist).
   Tape build(std::span<const symbolic::Expr> outputs) const;
 
  private:
-  std::unordered_map<symbolic::SymbolId, std::uint32_t> inputs_;
+  symbolic::SymbolMap<std::uint32_t> inputs_;
   std::uint32_t input_count_;
   std::uint32_t time_input_;
   std::uint32_t initial_input_;

@@ -85,8 +85,12 @@ void set_equations(const std::vector<Element>& set, const SourceLocation& where,
       if (!v) internal_error("compatible connectors differ in variables");
       members.emplace_back(v, &e);
     }
+    // Named briefly: a ground set may hold 1e5 connectors.
     std::string set_text;
-    for (const Element& e : set) set_text += (set_text.empty() ? "" : ", ") + element_name(e);
+    constexpr std::size_t kNamed = 4;
+    for (std::size_t k = 0; k < set.size() && k < kNamed; ++k)
+      set_text += (k ? ", " : "") + element_name(set[k]);
+    if (set.size() > kNamed) set_text += ", ... (" + std::to_string(set.size()) + " connectors)";
     if (variable->role == ConnectorRole::Flow) {
       std::vector<Expr> terms;
       for (auto& [v, e] : members) terms.push_back(e->outside ? -v->expr() : v->expr());

@@ -14,19 +14,20 @@ void collect(model::Component& c, FlatSystem& flat) {
   while (!stack.empty()) {
     model::Component* x = stack.back();
     stack.pop_back();
+    const std::string path = x->path();
     for (const auto& p : x->parameters())
       flat.parameters.push_back({p->symbol, symbolic::symbol_name(p->symbol), p->unit,
                                  p->description, p->binding, 0.0, p->where});
     for (const auto& v : x->variables())
       flat.variables.push_back({v->symbol, symbolic::symbol_name(v->symbol), v->unit, v->start,
-                                v->fixed, v->nominal, v->state_select, x->path(), v->where});
+                                v->fixed, v->nominal, v->state_select, path, v->where});
     if (!x->is_connector()) {
       model::Equations eq;
       x->collect_equations(eq);
       for (auto& e : eq.list())
         flat.equations.push_back({e.lhs, e.rhs, e.origin, e.where.known() ? e.where : x->where(), e.text});
       for (const auto& e : x->initial_equations())
-        flat.initial_equations.push_back({e.lhs, e.rhs, x->path(), e.where, e.text});
+        flat.initial_equations.push_back({e.lhs, e.rhs, path, e.where, e.text});
     }
     // Children in declaration order (the stack reverses them).
     for (auto it = x->children().rbegin(); it != x->children().rend(); ++it)

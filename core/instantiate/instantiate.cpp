@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 
 #include "core/common/error.hpp"
 #include "core/instantiate/scope.hpp"
@@ -130,7 +131,11 @@ class Instantiator {
                            " is not a scalar value (vector, matrix and record parameters come with "
                            "the multi-domain libraries)",
                        value.where, scope.component().path());
-    netlist::ExprNodePtr node = netlist::value_expression(value, unit);
+    // Arrays instantiate one declaration many times: parse each value once.
+    auto cached = parsed_.find({&value, unit});
+    if (cached == parsed_.end())
+      cached = parsed_.emplace(std::make_pair(&value, unit), netlist::value_expression(value, unit)).first;
+    const netlist::ExprNodePtr& node = cached->second;
     return netlist::to_symbolic(*node, [&](const netlist::ExprNode& n) {
       Expr e = scope.symbolic(n);
       if (e.is_symbol() && !parameters_.find(e.symbol_id()))
@@ -392,6 +397,7 @@ class Instantiator {
   const std::vector<ParameterOverride>& overrides_;
   std::vector<bool> used_;
   ParameterTable parameters_;
+  std::map<std::pair<const ValueSyntax*, std::string>, netlist::ExprNodePtr> parsed_;
 };
 
 }  // namespace

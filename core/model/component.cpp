@@ -29,17 +29,15 @@ Variable* Component::find_variable(const std::string& name) {
 }
 
 Component* Component::find_child(const std::string& name) {
-  for (auto& c : children_)
-    if (c->name_ == name) return c.get();
-  for (auto& [exposed, inner] : exposed_)
-    if (exposed == name) return inner;
-  return nullptr;
+  auto it = child_index_.find(name);
+  return it == child_index_.end() ? nullptr : it->second;
 }
 
 void Component::expose_connector(const std::string& name, Component& inner) {
   if (find_parameter(name) || find_variable(name) || find_child(name))
     throw ModelError("'" + name + "' is declared twice", {}, path());
   exposed_.emplace_back(name, &inner);
+  child_index_.emplace(name, &inner);
 }
 
 std::vector<std::string> Component::member_names() const {
@@ -90,6 +88,7 @@ Component& Component::add_child(const std::string& name, std::unique_ptr<Compone
     throw ModelError("'" + name + "' is declared twice", {}, path());
   child->name_ = name;
   child->parent_ = this;
+  child_index_.emplace(name, child.get());
   children_.push_back(std::move(child));
   return *children_.back();
 }

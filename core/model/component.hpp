@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/model/equation.hpp"
@@ -130,6 +131,9 @@ class Component {
   std::vector<Equation> initial_equations_;
   std::vector<Connection> connections_;
   std::vector<std::pair<std::string, Component*>> exposed_;
+  // Children and exposed connectors by name: arrays of 1e5 cells make a
+  // linear search quadratic.
+  std::unordered_map<std::string, Component*> child_index_;
 };
 
 // Base of every connector type: only potential, flow or signal variables.

@@ -24,7 +24,7 @@ struct Decomposition {
 
 // Splits a residual into ±variables plus a variable-free rest, giving up as
 // soon as it is not of that shape (or has more than two variables).
-Decomposition decompose(const Expr& residual, const std::unordered_set<SymbolId>& unknowns) {
+Decomposition decompose(const Expr& residual, const symbolic::SymbolMap<std::size_t>& unknowns) {
   Decomposition d;
   std::vector<std::pair<Expr, double>> stack{{residual, 1.0}};
   while (!stack.empty() && d.simple) {
@@ -35,7 +35,7 @@ Decomposition decompose(const Expr& residual, const std::unordered_set<SymbolId>
       case Op::Sub: stack.push_back({e.arg(0), sign}); stack.push_back({e.arg(1), -sign}); break;
       case Op::Neg: stack.push_back({e.arg(0), -sign}); break;
       case Op::Symbol:
-        if (unknowns.count(e.symbol_id())) {
+        if (unknowns.contains(e.symbol_id())) {
           d.variables.emplace_back(e.symbol_id(), sign);
           if (d.variables.size() > 2) d.simple = false;
           break;
@@ -43,7 +43,7 @@ Decomposition decompose(const Expr& residual, const std::unordered_set<SymbolId>
         [[fallthrough]];
       default: {
         for (SymbolId s : symbolic::symbols_of(e))
-          if (unknowns.count(s)) d.simple = false;
+          if (unknowns.contains(s)) d.simple = false;
         if (symbolic::contains_op(e, Op::Der) || symbolic::contains_op(e, Op::Pre) ||
             symbolic::contains_op(e, Op::Time))
           d.simple = false;
@@ -98,12 +98,9 @@ class SignedClasses {
 
 SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
   const std::size_t n = flat.variables.size();
-  std::unordered_map<SymbolId, std::size_t> index;
-  std::unordered_set<SymbolId> unknowns;
-  for (std::size_t k = 0; k < n; ++k) {
-    index[flat.variables[k].symbol] = k;
-    unknowns.insert(flat.variables[k].symbol);
-  }
+  symbolic::SymbolMap<std::size_t> index;  // the unknowns, by symbol
+  for (std::size_t k = 0; k < n; ++k) index[flat.variables[k].symbol] = k;
+  const auto& unknowns = index;
 
   // Which variables occur differentiated: they make the best representatives.
   std::vector<bool> differentiated(n, false);
@@ -111,7 +108,7 @@ SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
     for (const Expr& node : symbolic::post_order(std::vector<Expr>{eq.lhs, eq.rhs}))
       if (node.op() == Op::Der)
         for (SymbolId s : symbolic::symbols_of(node.arg(0)))
-          if (auto it = index.find(s); it != index.end()) differentiated[it->second] = true;
+          if (const std::size_t* k = index.find(s)) differentiated[*k] = true;
   auto score = [&](std::size_t k) {
     const auto& v = flat.variables[k];
     int s = differentiated[k] ? 16 : 0;
@@ -130,7 +127,7 @@ SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
     Decomposition d = decompose(flat.equations[e].residual(), unknowns);
     if (!d.simple || d.variables.empty()) continue;
     auto [a, ca] = d.variables[0];
-    auto [ra, pa] = classes.find(index[a]);
+    auto [ra, pa] = classes.find(*index.find(a));
     if (d.variables.size() == 1) {
       if (class_value[ra]) continue;  // already bound: keep the equation (redundant?)
       // ca*a + rest = 0  →  a = -rest/ca  →  root = pa * a
@@ -140,7 +137,7 @@ SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
     }
     if (!d.rest.is_constant(0.0)) continue;  // a = b + c is not an alias
     auto [b, cb] = d.variables[1];
-    auto [rb, pb] = classes.find(index[b]);
+    auto [rb, pb] = classes.find(*index.find(b));
     // ca*a + cb*b = 0  →  a = -(cb/ca) b  →  pa*ra = -(cb/ca) pb*rb
     double relation = -(cb / ca) * pa * pb;  // ra = relation * rb
     if (ra == rb) {
@@ -159,7 +156,7 @@ SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
   }
 
   // Replacement of each eliminated variable, and attributes moved to roots.
-  std::unordered_map<SymbolId, Expr> replacement;
+  symbolic::SymbolMap<Expr> replacement;
   SimplifiedSystem out;
   for (std::size_t k = 0; k < n; ++k) {
     auto [root, parity] = classes.find(k);
@@ -184,7 +181,7 @@ SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
   }
 
   for (std::size_t k = 0; k < n; ++k)
-    if (!replacement.count(flat.variables[k].symbol)) out.system.variables.push_back(flat.variables[k]);
+    if (!replacement.contains(flat.variables[k].symbol)) out.system.variables.push_back(flat.variables[k]);
   for (std::size_t e = 0; e < flat.equations.size(); ++e) {
     if (consumed[e]) continue;
     auto eq = flat.equations[e];

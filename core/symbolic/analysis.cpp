@@ -1,5 +1,6 @@
 #include "core/symbolic/analysis.hpp"
 
+#include <algorithm>
 #include <unordered_set>
 
 #include "core/common/error.hpp"
@@ -10,42 +11,51 @@ namespace causeway::symbolic {
 
 std::vector<SymbolId> symbols_of(const Expr& e) {
   std::vector<SymbolId> result;
-  for (const Expr& n : post_order(e))
+  for_each_node(e, [&](const Expr& n) {
     if (n.is_symbol()) result.push_back(n.symbol_id());
+    return true;
+  });
+  std::sort(result.begin(), result.end());
   return result;
 }
 
 bool depends_on(const Expr& e, SymbolId id) {
-  for (const Expr& n : post_order(e))
-    if (n.is_symbol() && n.symbol_id() == id) return true;
-  return false;
+  bool found = false;
+  for_each_node(e, [&](const Expr& n) {
+    found = n.is_symbol() && n.symbol_id() == id;
+    return !found;
+  });
+  return found;
 }
 
 bool contains_op(const Expr& e, Op op) {
-  for (const Expr& n : post_order(e))
-    if (n.op() == op) return true;
-  return false;
+  bool found = false;
+  for_each_node(e, [&](const Expr& n) {
+    found = n.op() == op;
+    return !found;
+  });
+  return found;
 }
 
 Expr rewrite(const Expr& e, const std::function<std::optional<Expr>(const Expr&)>& rule) {
-  std::unordered_map<const Node*, Expr> done;
-  for (const Expr& n : post_order(e)) {
+  Linearized dag = linearize(e);
+  std::vector<Expr> done(dag.nodes.size());
+  for (std::size_t i = 0; i < dag.nodes.size(); ++i) {
+    const Expr& n = dag.nodes[i];
     Expr rebuilt = n;
     if (n.arity() > 0) {
-      std::vector<Expr> args;
-      args.reserve(n.arity());
+      Expr args[3];
       bool changed = false;
-      for (const Expr& a : n.args()) {
-        const Expr& r = done.at(a.node());
-        changed = changed || !r.same(a);
-        args.push_back(r);
+      for (std::size_t k = 0; k < n.arity(); ++k) {
+        args[k] = done[dag.arguments[i][k]];
+        changed = changed || !args[k].same(n.arg(k));
       }
-      if (changed) rebuilt = Expr::create(n.op(), args);
+      if (changed) rebuilt = Expr::create(n.op(), std::span<const Expr>(args, n.arity()));
     }
     if (auto replaced = rule(rebuilt)) rebuilt = *replaced;
-    done.emplace(n.node(), rebuilt);
+    done[i] = rebuilt;
   }
-  return done.at(e.node());
+  return done[dag.roots[0]];
 }
 
 Expr substitute(const Expr& e, const std::unordered_map<SymbolId, Expr>& replacement) {
@@ -57,9 +67,37 @@ Expr substitute(const Expr& e, const std::unordered_map<SymbolId, Expr>& replace
   });
 }
 
+Expr substitute(const Expr& e, const SymbolMap<Expr>& replacement) {
+  if (replacement.empty()) return e;
+  Linearized dag = linearize(e);
+  std::vector<Expr> done(dag.nodes.size());
+  for (std::size_t i = 0; i < dag.nodes.size(); ++i) {
+    const Expr& n = dag.nodes[i];
+    if (n.is_symbol()) {
+      const Expr* r = replacement.find(n.symbol_id());
+      done[i] = r ? *r : n;
+      continue;
+    }
+    if (n.arity() == 0) {
+      done[i] = n;
+      continue;
+    }
+    Expr args[3];
+    bool changed = false;
+    for (std::size_t k = 0; k < n.arity(); ++k) {
+      args[k] = done[dag.arguments[i][k]];
+      changed = changed || !args[k].same(n.arg(k));
+    }
+    done[i] = changed ? Expr::create(n.op(), std::span<const Expr>(args, n.arity())) : n;
+  }
+  return done[dag.roots[0]];
+}
+
 double evaluate(const Expr& e, const std::function<double(SymbolId)>& symbol_value, double time) {
-  std::unordered_map<const Node*, double> value;
-  for (const Expr& n : post_order(e)) {
+  Linearized dag = linearize(e);
+  std::vector<double> value(dag.nodes.size());
+  for (std::size_t i = 0; i < dag.nodes.size(); ++i) {
+    const Expr& n = dag.nodes[i];
     double v = 0.0;
     switch (n.op()) {
       case Op::Constant: v = n.value(); break;
@@ -71,13 +109,13 @@ double evaluate(const Expr& e, const std::function<double(SymbolId)>& symbol_val
           throw ModelError("cannot evaluate " + std::string(function_name(n.op())) +
                            "() here: it needs a simulation");
         double a[3] = {0, 0, 0};
-        for (std::size_t k = 0; k < n.arity() && k < 3; ++k) a[k] = value.at(n.arg(k).node());
+        for (std::size_t k = 0; k < n.arity(); ++k) a[k] = value[dag.arguments[i][k]];
         v = apply_op(n.op(), a[0], a[1], a[2]);
       }
     }
-    value.emplace(n.node(), v);
+    value[i] = v;
   }
-  return value.at(e.node());
+  return value[dag.roots[0]];
 }
 
 }  // namespace causeway::symbolic

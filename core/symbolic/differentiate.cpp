@@ -14,9 +14,11 @@ namespace {
 // Forward-mode chain rule over the DAG. `leaf` gives the derivative of
 // symbols and of time; everything else follows the textbook rules.
 Expr chain_rule(const Expr& root, const std::function<Expr(const Expr&)>& leaf) {
-  std::unordered_map<const Node*, Expr> d;
-  for (const Expr& n : post_order(root)) {
-    auto da = [&](std::size_t k) { return d.at(n.arg(k).node()); };
+  Linearized dag = linearize(root);
+  std::vector<Expr> d(dag.nodes.size());
+  for (std::size_t i = 0; i < dag.nodes.size(); ++i) {
+    const Expr& n = dag.nodes[i];
+    auto da = [&](std::size_t k) { return d[dag.arguments[i][k]]; };
     auto a = [&](std::size_t k) { return n.arg(k); };
     Expr r;
     switch (n.op()) {
@@ -77,16 +79,18 @@ Expr chain_rule(const Expr& root, const std::function<Expr(const Expr&)>& leaf) 
       case Op::Der:
         internal_error("differentiate: der() must be replaced by derivative symbols first");
     }
-    d.emplace(n.node(), r);
+    d[i] = r;
   }
-  return d.at(root.node());
+  return d[dag.roots[0]];
 }
 
 // Polynomial degree of e in v, capped at 2 ("non-linear"); 0 means free of v.
 int degree_in(const Expr& root, SymbolId v) {
-  std::unordered_map<const Node*, int> degree;
-  for (const Expr& n : post_order(root)) {
-    auto deg = [&](std::size_t k) { return degree.at(n.arg(k).node()); };
+  Linearized dag = linearize(root);
+  std::vector<int> degree(dag.nodes.size());
+  for (std::size_t i = 0; i < dag.nodes.size(); ++i) {
+    const Expr& n = dag.nodes[i];
+    auto deg = [&](std::size_t k) { return degree[dag.arguments[i][k]]; };
     int g = 0;
     switch (n.op()) {
       case Op::Symbol: g = n.symbol_id() == v ? 1 : 0; break;
@@ -98,9 +102,9 @@ int degree_in(const Expr& root, SymbolId v) {
         for (std::size_t k = 0; k < n.arity(); ++k)
           if (deg(k) > 0) g = 2;
     }
-    degree.emplace(n.node(), g);
+    degree[i] = g;
   }
-  return degree.at(root.node());
+  return degree[dag.roots[0]];
 }
 
 }  // namespace
@@ -117,7 +121,48 @@ Expr differentiate_time(const Expr& e, const std::function<Expr(SymbolId)>& deri
   });
 }
 
+namespace {
+
+// The common shape, solved without differentiating: a signed sum of terms of
+// which exactly one holds v, as v, c*v, v*c or v/c with c free of v.
+std::optional<LinearSolution> solve_linear_sum(const Expr& residual, SymbolId v) {
+  std::vector<std::pair<Expr, double>> terms;
+  std::vector<std::pair<Expr, double>> stack{{residual, 1.0}};
+  while (!stack.empty()) {
+    auto [e, sign] = stack.back();
+    stack.pop_back();
+    switch (e.op()) {
+      case Op::Add: stack.push_back({e.arg(1), sign}); stack.push_back({e.arg(0), sign}); break;
+      case Op::Sub: stack.push_back({e.arg(1), -sign}); stack.push_back({e.arg(0), sign}); break;
+      case Op::Neg: stack.push_back({e.arg(0), -sign}); break;
+      default: terms.emplace_back(e, sign);
+    }
+  }
+  auto is_v = [v](const Expr& e) { return e.is_symbol() && e.symbol_id() == v; };
+  std::optional<Expr> coefficient;
+  Expr rest = 0.0;
+  for (const auto& [term, sign] : terms) {
+    if (!depends_on(term, v)) {
+      rest = sign > 0 ? rest + term : rest - term;
+      continue;
+    }
+    if (coefficient) return std::nullopt;  // v in two terms: leave it to the general path
+    Expr c;
+    if (is_v(term)) c = 1.0;
+    else if (term.op() == Op::Mul && is_v(term.arg(0)) && !depends_on(term.arg(1), v)) c = term.arg(1);
+    else if (term.op() == Op::Mul && is_v(term.arg(1)) && !depends_on(term.arg(0), v)) c = term.arg(0);
+    else if (term.op() == Op::Div && is_v(term.arg(0)) && !depends_on(term.arg(1), v)) c = 1.0 / term.arg(1);
+    else return std::nullopt;
+    coefficient = sign > 0 ? c : -c;
+  }
+  if (!coefficient || coefficient->is_constant(0.0)) return std::nullopt;
+  return LinearSolution{-rest / *coefficient, *coefficient};
+}
+
+}  // namespace
+
 std::optional<LinearSolution> solve_linear(const Expr& residual, SymbolId v) {
+  if (auto quick = solve_linear_sum(residual, v)) return quick;
   if (degree_in(residual, v) != 1) return std::nullopt;
   Expr coefficient = differentiate(residual, v);
   if (coefficient.is_constant(0.0)) return std::nullopt;
@@ -184,10 +229,8 @@ std::vector<Expr> local_partials(const Expr& n) {
 }  // namespace
 
 std::vector<std::pair<SymbolId, Expr>> gradient(const Expr& e) {
-  std::vector<Expr> order = post_order(e);
-  std::unordered_map<const Node*, std::size_t> position;
-  position.reserve(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) position.emplace(order[k].node(), k);
+  Linearized dag = linearize(e);
+  const std::vector<Expr>& order = dag.nodes;
   std::vector<std::vector<Expr>> contributions(order.size());
   contributions.back().push_back(1.0);
   std::vector<std::pair<SymbolId, Expr>> result;
@@ -212,7 +255,7 @@ std::vector<std::pair<SymbolId, Expr>> gradient(const Expr& e) {
     std::vector<Expr> partials = local_partials(n);
     for (std::size_t j = 0; j < n.arity(); ++j) {
       if (partials[j].is_constant(0.0)) continue;
-      contributions[position.at(n.arg(j).node())].push_back(adjoint * partials[j]);
+      contributions[dag.arguments[k][j]].push_back(adjoint * partials[j]);
     }
   }
   // First-occurrence order, as symbols_of gives.

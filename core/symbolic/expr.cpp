@@ -4,79 +4,149 @@
 #include <cmath>
 #include <deque>
 #include <optional>
-#include <unordered_set>
+#include <vector>
 
 #include "core/common/error.hpp"
-#include "core/symbolic/node.hpp"
 #include "core/symbolic/numeric.hpp"
 
 namespace causeway::symbolic {
 namespace {
 
-struct NodeKeyHash {
-  std::size_t operator()(const Node* n) const {
-    std::size_t h = static_cast<std::size_t>(n->op) * 0x9E3779B97F4A7C15ull;
-    h ^= std::bit_cast<std::uint64_t>(n->value) + 0x9E3779B9 + (h << 6) + (h >> 2);
-    h ^= n->symbol + 0x9E3779B9 + (h << 6) + (h >> 2);
-    for (const Expr& a : n->args) h ^= a.hash() + 0x9E3779B9 + (h << 6) + (h >> 2);
-    return h;
-  }
+// What identifies a node; hashed and compared without building a Node.
+struct NodeKey {
+  Op op;
+  double value;
+  SymbolId symbol;
+  std::span<const Expr> args;
 };
-struct NodeKeyEqual {
-  bool operator()(const Node* x, const Node* y) const {
-    if (x->op != y->op || x->symbol != y->symbol || x->args.size() != y->args.size()) return false;
-    // Bitwise so that 0.0 and -0.0 (and NaNs) stay distinct nodes.
-    if (std::bit_cast<std::uint64_t>(x->value) != std::bit_cast<std::uint64_t>(y->value)) return false;
-    for (std::size_t k = 0; k < x->args.size(); ++k)
-      if (!x->args[k].same(y->args[k])) return false;
-    return true;
+
+std::uint64_t combine(std::uint64_t h, std::uint64_t v) {
+  return h ^ (v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2));
+}
+
+// splitmix64's finalizer: the table masks low bits, so they must be mixed.
+std::uint64_t avalanche(std::uint64_t h) {
+  h ^= h >> 30;
+  h *= 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 27;
+  h *= 0x94D049BB133111EBull;
+  return h ^ (h >> 31);
+}
+
+std::uint64_t hash_of(const NodeKey& k) {
+  std::uint64_t h = static_cast<std::uint64_t>(k.op);
+  h = combine(h, std::bit_cast<std::uint64_t>(k.value));
+  h = combine(h, k.symbol);
+  for (const Expr& a : k.args) h = combine(h, reinterpret_cast<std::uintptr_t>(a.node()));
+  return avalanche(h);
+}
+
+bool same_key(const Node* n, const NodeKey& k) {
+  if (n->op != k.op || n->symbol != k.symbol || n->arity != k.args.size()) return false;
+  // Bitwise so that 0.0 and -0.0 (and NaNs) stay distinct nodes.
+  if (std::bit_cast<std::uint64_t>(n->value) != std::bit_cast<std::uint64_t>(k.value)) return false;
+  for (std::size_t i = 0; i < k.args.size(); ++i)
+    if (!n->args_storage[i].same(k.args[i])) return false;
+  return true;
+}
+
+// Open addressing with linear probing: one cache line per probe instead of
+// the three pointer hops of a node-based set; interning is the hottest path
+// of model building.
+class InternTable {
+ public:
+  InternTable() : slots_(1 << 16) {}
+
+  const Node* find(const NodeKey& key, std::uint64_t hash) const {
+    for (std::size_t i = hash & mask(); ; i = (i + 1) & mask()) {
+      const Slot& s = slots_[i];
+      if (!s.node) return nullptr;
+      if (s.hash == hash && same_key(s.node, key)) return s.node;
+    }
   }
+  void insert(const Node* node, std::uint64_t hash) {
+    if (2 * (count_ + 1) > slots_.size()) grow();
+    place(node, hash);
+    ++count_;
+  }
+
+ private:
+  struct Slot {
+    std::uint64_t hash = 0;
+    const Node* node = nullptr;
+  };
+  std::size_t mask() const { return slots_.size() - 1; }
+  void place(const Node* node, std::uint64_t hash) {
+    std::size_t i = hash & mask();
+    while (slots_[i].node) i = (i + 1) & mask();
+    slots_[i] = {hash, node};
+  }
+  void grow() {
+    std::vector<Slot> old(slots_.size() * 2);
+    old.swap(slots_);
+    for (const Slot& s : old)
+      if (s.node) place(s.node, s.hash);
+  }
+  std::vector<Slot> slots_;
+  std::size_t count_ = 0;
 };
 
 struct Pool {
   std::deque<Node> storage;  // stable addresses; nodes live for the process
-  std::unordered_set<const Node*, NodeKeyHash, NodeKeyEqual> interned;
+  InternTable interned;
   std::vector<std::string> symbol_names;
 };
 
+// Never destroyed: nodes live until the process ends, and tearing down
+// millions of them at exit would only cost time.
 Pool& pool() {
-  static Pool instance;
-  return instance;
+  static Pool* instance = new Pool;
+  return *instance;
 }
 
 }  // namespace
 
+struct NodeStorage {
+  static Node& append(std::deque<Node>& storage) { return storage.emplace_back(Node()); }
+};
+
 Expr Node::intern(Op op, double value, SymbolId symbol, std::span<const Expr> args) {
-  Node probe;
-  probe.op = op;
-  probe.value = value;
-  probe.symbol = symbol;
-  probe.args.assign(args.begin(), args.end());
   auto& p = pool();
-  if (auto it = p.interned.find(&probe); it != p.interned.end()) return Expr(*it);
-  probe.serial = static_cast<std::uint32_t>(p.storage.size());
-  p.storage.push_back(std::move(probe));
-  const Node* stored = &p.storage.back();
-  p.interned.insert(stored);
-  return Expr(stored);
+  NodeKey key{op, value, symbol, args};
+  std::uint64_t hash = hash_of(key);
+  if (const Node* existing = p.interned.find(key, hash)) return Expr(existing);
+  Node& stored = NodeStorage::append(p.storage);
+  stored.op = op;
+  stored.value = value;
+  stored.symbol = symbol;
+  stored.serial = static_cast<std::uint32_t>(p.storage.size() - 1);
+  stored.arity = static_cast<std::uint8_t>(args.size());
+  if (args.size() > 3) internal_error("an expression node takes at most three arguments");
+  for (std::size_t k = 0; k < args.size(); ++k) stored.args_storage[k] = args[k];
+  p.interned.insert(&stored, hash);
+  return Expr(&stored);
 }
 
 Expr::Expr() : Expr(constant(0.0)) {}
 Expr::Expr(double value) : Expr(constant(value)) {}
 
-Expr Expr::constant(double value) { return Node::intern(Op::Constant, value, 0, {}); }
+Expr Expr::constant(double value) {
+  // 0 and 1 are made constantly (derivatives, simplifications): keep them at hand.
+  static const Expr zero = Node::intern(Op::Constant, 0.0, 0, {});
+  static const Expr one = Node::intern(Op::Constant, 1.0, 0, {});
+  if (std::bit_cast<std::uint64_t>(value) == std::bit_cast<std::uint64_t>(0.0)) return zero;
+  if (value == 1.0) return one;
+  return Node::intern(Op::Constant, value, 0, {});
+}
 Expr Expr::symbol(SymbolId id) {
   if (id >= pool().symbol_names.size()) internal_error("unknown symbol id");
   return Node::intern(Op::Symbol, 0.0, id, {});
 }
 Expr Expr::time() { return Node::intern(Op::Time, 0.0, 0, {}); }
 
-Op Expr::op() const { return node_->op; }
-std::size_t Expr::arity() const { return node_->args.size(); }
-Expr Expr::arg(std::size_t i) const { return node_->args[i]; }
-std::span<const Expr> Expr::args() const { return node_->args; }
-double Expr::value() const { return node_->value; }
-SymbolId Expr::symbol_id() const { return node_->symbol; }
+
+
+
 
 namespace {
 

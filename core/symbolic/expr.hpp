@@ -5,6 +5,7 @@
 //
 //   Expr x = Expr::symbol(new_symbol("x"));
 //   Expr e = 2.0 * sin(x) + 1.0;      // create() folds constants as it goes
+#include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 #include <span>
@@ -33,12 +34,12 @@ class Expr {
   static Expr create(Op op, std::span<const Expr> args);
   static Expr create(Op op, std::initializer_list<Expr> args);
 
-  Op op() const;
-  std::size_t arity() const;
-  Expr arg(std::size_t i) const;
-  std::span<const Expr> args() const;
-  double value() const;        // Constant only
-  SymbolId symbol_id() const;  // Symbol only
+  inline Op op() const;
+  inline std::size_t arity() const;
+  inline Expr arg(std::size_t i) const;
+  inline std::span<const Expr> args() const;
+  inline double value() const;        // Constant only
+  inline SymbolId symbol_id() const;  // Symbol only
 
   bool is_constant() const { return op() == Op::Constant; }
   bool is_constant(double v) const { return is_constant() && value() == v; }
@@ -51,9 +52,43 @@ class Expr {
 
  private:
   explicit Expr(const Node* node) : node_(node) {}
+  explicit Expr(std::nullptr_t) : node_(nullptr) {}
   const Node* node_;
   friend class Node;
 };
+
+// The interned node behind an Expr. Its layout is visible so that Expr's
+// accessors inline; only the kernel creates nodes (Node::intern).
+class Node {
+ public:
+  Op op;
+  std::uint8_t arity = 0;
+  std::uint32_t serial = 0;  // creation order, for deterministic ordering
+  double value = 0.0;        // Constant
+  SymbolId symbol = 0;       // Symbol
+  // Every operation has at most three arguments: stored inline, so a node
+  // costs no allocation of its own.
+  Expr args_storage[3] = {Expr(nullptr), Expr(nullptr), Expr(nullptr)};
+  // Scratch for linearize() (traversal.hpp): which traversal last saw the
+  // node, and where it put it. Not thread-safe, like the pool itself.
+  mutable std::uint32_t visit_epoch = 0;
+  mutable std::uint32_t visit_position = 0;
+
+  std::span<const Expr> args() const { return {args_storage, arity}; }
+  // The one place nodes are made: returns the existing node if an equal one exists.
+  static Expr intern(Op op, double value, SymbolId symbol, std::span<const Expr> args);
+
+ private:
+  Node() = default;
+  friend struct NodeStorage;
+};
+
+Op Expr::op() const { return node_->op; }
+std::size_t Expr::arity() const { return node_->arity; }
+Expr Expr::arg(std::size_t i) const { return node_->args_storage[i]; }
+std::span<const Expr> Expr::args() const { return node_->args(); }
+double Expr::value() const { return node_->value; }
+SymbolId Expr::symbol_id() const { return node_->symbol; }
 
 struct ExprHash {
   std::size_t operator()(const Expr& e) const { return e.hash(); }

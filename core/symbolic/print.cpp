@@ -58,10 +58,12 @@ std::string format_number(double value) {
 }
 
 std::string to_modelica(const Expr& root) {
-  std::unordered_map<const Node*, std::string> text;
-  for (const Expr& n : post_order(root)) {
+  Linearized dag = linearize(root);
+  std::vector<std::string> text(dag.nodes.size());
+  for (std::size_t i = 0; i < dag.nodes.size(); ++i) {
+    const Expr& n = dag.nodes[i];
     auto arg = [&](std::size_t k, Precedence needed) {
-      const std::string& s = text.at(n.arg(k).node());
+      const std::string& s = text[dag.arguments[i][k]];
       return precedence_of(n.arg(k)) < needed ? "(" + s + ")" : s;
     };
     std::string s;
@@ -91,14 +93,14 @@ std::string to_modelica(const Expr& root) {
         s = std::string(function_name(n.op())) + "(";
         for (std::size_t k = 0; k < n.arity(); ++k) {
           if (k > 0) s += ", ";
-          s += text.at(n.arg(k).node());
+          s += text[dag.arguments[i][k]];
         }
         s += ")";
       }
     }
-    text.emplace(n.node(), std::move(s));
+    text[i] = std::move(s);
   }
-  return text.at(root.node());
+  return text[dag.roots[0]];
 }
 
 }  // namespace causeway::symbolic
