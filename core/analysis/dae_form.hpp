@@ -54,7 +54,9 @@ struct InitialCondition {
 
 struct StructureStats {
   int components = 0;
-  int flat_equations = 0;
+  int raw_equations = 0;   // flat, before alias elimination
+  int raw_unknowns = 0;
+  int flat_equations = 0;  // after alias elimination
   int flat_unknowns = 0;
   int aliases = 0;
   int differentiated_equations = 0;

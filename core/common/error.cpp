@@ -25,6 +25,11 @@ std::string ModelError::formatted() const {
   return out;
 }
 
+ModelError ModelError::in_component(const std::string& component) const {
+  if (!component_.empty() || component.empty()) return *this;
+  return ModelError(message_, where_, component, excerpt_);
+}
+
 void internal_error(const std::string& what) { throw std::logic_error("internal error: " + what); }
 
 namespace {

@@ -20,6 +20,8 @@ class ModelError : public std::runtime_error {
   const std::string& message() const { return message_; }
   const SourceLocation& where() const { return where_; }
   const std::string& component() const { return component_; }
+  // The same error, attributed to a component when it names none yet.
+  ModelError in_component(const std::string& component) const;
   // "FILE:LINE:COL: error: MESSAGE (in component X)\n  excerpt\n  ^"
   std::string formatted() const;
 

@@ -199,6 +199,16 @@ class Instantiator {
 
   void add_components(const netlist::ComponentDecl& decl, Component& parent, const Scope& scope,
                       const TypeScope& types) {
+    std::string prefix = parent.path().empty() ? "" : parent.path() + ".";
+    try {
+      add_components_unchecked(decl, parent, scope, types);
+    } catch (const ModelError& error) {
+      throw error.in_component(prefix + decl.name.value);
+    }
+  }
+
+  void add_components_unchecked(const netlist::ComponentDecl& decl, Component& parent,
+                                const Scope& scope, const TypeScope& types) {
     if (!decl.count) {
       auto child = create(decl, scope, types);
       child->set_where(decl.where);
@@ -337,8 +347,16 @@ class Instantiator {
     return false;
   }
 
-  double override_value(const ParameterOverride& o, const std::string& unit) {
+  double override_value(const ParameterOverride& o, const std::string& declared_unit) {
     try {
+      // As in the netlist: a parameter declared without a unit takes the unit given.
+      // A bare number is SI already (NETLIST.md 1.1).
+      std::string unit = declared_unit;
+      if (netlist::looks_like_quantity(o.value)) {
+        netlist::Quantity q = netlist::parse_quantity(o.value);
+        if (q.unit.empty()) return q.number;
+        if (unit.empty()) unit = q.unit;
+      }
       return netlist::quantity_to_si(o.value, unit);
     } catch (const ModelError& e) {
       throw ModelError("--set " + o.name + "=" + o.value + ": " + e.message());

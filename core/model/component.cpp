@@ -1,6 +1,7 @@
 #include "core/model/component.hpp"
 
 #include "core/common/error.hpp"
+#include "core/model/registry.hpp"
 
 namespace causeway::model {
 namespace {
@@ -88,6 +89,7 @@ Component& Component::add_child(const std::string& name, std::unique_ptr<Compone
     throw ModelError("'" + name + "' is declared twice", {}, path());
   child->name_ = name;
   child->parent_ = this;
+  if (child->type_name_.empty()) child->type_name_ = Registry::global().name_of(typeid(*child));
   child_index_.emplace(name, child.get());
   children_.push_back(std::move(child));
   return *children_.back();

@@ -11,6 +11,7 @@ Registry& Registry::global() {
 
 void Registry::add(TypeEntry entry) {
   std::string name = entry.name;
+  if (entry.type != typeid(void)) names_by_type_.emplace(entry.type, name);
   if (!types_.emplace(name, std::move(entry)).second)
     internal_error("component type registered twice: " + name);
 }
@@ -32,6 +33,12 @@ std::vector<std::string> Registry::lookup_suffix(const std::string& name) const 
       found.push_back(full);
   }
   return found;
+}
+
+const std::string& Registry::name_of(const std::type_index& type) const {
+  static const std::string none;
+  auto it = names_by_type_.find(type);
+  return it == names_by_type_.end() ? none : it->second;
 }
 
 std::vector<std::string> Registry::names() const {

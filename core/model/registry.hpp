@@ -8,6 +8,8 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <typeindex>
+#include <unordered_map>
 #include <vector>
 
 #include "core/model/component.hpp"
@@ -19,6 +21,7 @@ struct TypeEntry {
   std::string description;  // one line
   std::function<std::unique_ptr<Component>()> make;
   bool is_partial = false;  // a base to extend (OnePort), not instantiated alone
+  std::type_index type = typeid(void);  // the C++ class
 };
 
 class Registry {
@@ -32,9 +35,13 @@ class Registry {
   std::vector<std::string> names() const;
   // A fresh instance with its type name set.
   std::unique_ptr<Component> create(const std::string& full_name) const;
+  // The registered name of a C++ class ("" if not registered): components
+  // made inside other components (connector<Pin>("p")) get their type name so.
+  const std::string& name_of(const std::type_index& type) const;
 
  private:
   std::map<std::string, TypeEntry> types_;
+  std::unordered_map<std::type_index, std::string> names_by_type_;
 };
 
 struct Registration {
@@ -48,8 +55,8 @@ struct Registration {
 #define CAUSEWAY_COMPONENT(Class, full_name, description)                                 \
   static const ::causeway::model::Registration CAUSEWAY_REGISTRATION_CONCAT(              \
       causeway_registration_, __LINE__){::causeway::model::TypeEntry{                     \
-      full_name, description, [] { return std::make_unique<Class>(); }, false}}
+      full_name, description, [] { return std::make_unique<Class>(); }, false, typeid(Class)}}
 #define CAUSEWAY_PARTIAL(Class, full_name, description)                                   \
   static const ::causeway::model::Registration CAUSEWAY_REGISTRATION_CONCAT(              \
       causeway_registration_, __LINE__){::causeway::model::TypeEntry{                     \
-      full_name, description, [] { return std::make_unique<Class>(); }, true}}
+      full_name, description, [] { return std::make_unique<Class>(); }, true, typeid(Class)}}

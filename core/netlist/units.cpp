@@ -349,6 +349,10 @@ double to_si(double number, std::string_view unit_text, std::string_view expecte
                          expected.dimension.to_string() + ")",
                      where);
   }
+  // 10 us is 10/1e6, not 10*1e-6: dividing by an exact power of ten gives the
+  // correctly rounded value, so output grids land on round times.
+  double inverse = 1.0 / given.scale;
+  if (given.scale < 1.0 && inverse == std::round(inverse)) return number / inverse + given.offset;
   return given.scale * number + given.offset;
 }
 

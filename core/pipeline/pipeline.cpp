@@ -63,6 +63,8 @@ BuiltModel build_model(const std::string& file, const std::vector<instantiate::P
   built.timings.instantiate = clock.lap();
   flatten::FlatSystem flat = flatten::flatten(*built.instance.root, built.instance.model_name);
   for (const auto& v : flat.variables) built.declared.emplace_back(v.name, v.symbol);
+  const int flat_equations = static_cast<int>(flat.equations.size());
+  const int flat_unknowns = static_cast<int>(flat.variables.size());
   if (keep_raw) built.raw = flat;
   built.timings.flatten = clock.lap();
   built.simplified = simplify::eliminate_aliases(std::move(flat));
@@ -70,6 +72,8 @@ BuiltModel build_model(const std::string& file, const std::vector<instantiate::P
   built.form = analysis::analyze(built.simplified);
   built.timings.analyze = clock.lap();
   built.form.stats.components = built.instance.component_count;
+  built.form.stats.raw_equations = flat_equations;
+  built.form.stats.raw_unknowns = flat_unknowns;
   // Derivatives of states are results too: der(x) after the variables.
   for (const auto& slot : built.form.slots)
     if (slot.differential) built.declared.emplace_back("der(" + slot.name + ")", slot.derivative);

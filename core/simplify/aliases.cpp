@@ -96,7 +96,13 @@ class SignedClasses {
 
 }  // namespace
 
-SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
+namespace {
+
+// One pass. `candidates` (when given) marks the equations that may be alias
+// equations: an equation no substitution changed cannot have become one.
+// `changed` receives, per remaining equation, whether substitution changed it.
+SimplifiedSystem eliminate_once(flatten::FlatSystem flat, const std::vector<bool>* candidates,
+                                std::vector<bool>& changed) {
   const std::size_t n = flat.variables.size();
   symbolic::SymbolMap<std::size_t> index;  // the unknowns, by symbol
   for (std::size_t k = 0; k < n; ++k) index[flat.variables[k].symbol] = k;
@@ -105,10 +111,13 @@ SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
   // Which variables occur differentiated: they make the best representatives.
   std::vector<bool> differentiated(n, false);
   for (const auto& eq : flat.equations)
-    for (const Expr& node : symbolic::post_order(std::vector<Expr>{eq.lhs, eq.rhs}))
-      if (node.op() == Op::Der)
-        for (SymbolId s : symbolic::symbols_of(node.arg(0)))
-          if (const std::size_t* k = index.find(s)) differentiated[*k] = true;
+    for (const Expr& side : {eq.lhs, eq.rhs})
+      symbolic::for_each_node(side, [&](const Expr& node) {
+        if (node.op() == Op::Der)
+          for (SymbolId s : symbolic::symbols_of(node.arg(0)))
+            if (const std::size_t* k = index.find(s)) differentiated[*k] = true;
+        return true;
+      });
   auto score = [&](std::size_t k) {
     const auto& v = flat.variables[k];
     int s = differentiated[k] ? 16 : 0;
@@ -124,6 +133,7 @@ SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
   std::vector<bool> consumed(flat.equations.size(), false);
 
   for (std::size_t e = 0; e < flat.equations.size(); ++e) {
+    if (candidates && !(*candidates)[e]) continue;
     Decomposition d = decompose(flat.equations[e].residual(), unknowns);
     if (!d.simple || d.variables.empty()) continue;
     auto [a, ca] = d.variables[0];
@@ -187,6 +197,7 @@ SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
     auto eq = flat.equations[e];
     eq.lhs = symbolic::substitute(eq.lhs, replacement);
     eq.rhs = symbolic::substitute(eq.rhs, replacement);
+    changed.push_back(!eq.lhs.same(flat.equations[e].lhs) || !eq.rhs.same(flat.equations[e].rhs));
     out.system.equations.push_back(std::move(eq));
   }
   for (auto eq : flat.initial_equations) {
@@ -197,6 +208,28 @@ SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
   out.system.model_name = flat.model_name;
   out.system.parameters = std::move(flat.parameters);
   return out;
+}
+
+}  // namespace
+
+SimplifiedSystem eliminate_aliases(flatten::FlatSystem flat) {
+  // Substitution exposes new aliases (v = p.v - n.v with n.v = 0 becomes
+  // v = p.v), so passes repeat until one finds nothing; each removes at
+  // least one variable, and in practice two or three passes suffice.
+  std::vector<bool> changed;
+  SimplifiedSystem result = eliminate_once(std::move(flat), nullptr, changed);
+  while (true) {
+    std::vector<bool> candidates;
+    candidates.swap(changed);
+    SimplifiedSystem next = eliminate_once(std::move(result.system), &candidates, changed);
+    result.system = std::move(next.system);
+    if (next.aliases.empty()) break;
+    symbolic::SymbolMap<Expr> later;
+    for (const Alias& a : next.aliases) later[a.symbol] = a.value;
+    for (Alias& a : result.aliases) a.value = symbolic::substitute(a.value, later);
+    for (Alias& a : next.aliases) result.aliases.push_back(std::move(a));
+  }
+  return result;
 }
 
 }  // namespace causeway::simplify

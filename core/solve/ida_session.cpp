@@ -99,6 +99,11 @@ struct IdaSession::Impl {
         IDAGetEstLocalErrors(ida, errors) == IDA_SUCCESS) {
       std::vector<double> weighted(size);
       for (int k = 0; k < size; ++k) weighted[k] = std::abs(data(errors)[k] * data(weights)[k]);
+      // After a run of successful tiny steps (too much work) the estimates
+      // may all be zero: then the fastest-changing unknowns are the suspects.
+      bool any = std::any_of(weighted.begin(), weighted.end(), [](double w) { return w > 0; });
+      if (!any)
+        for (int k = 0; k < size; ++k) weighted[k] = std::abs(data(yp)[k] * data(weights)[k]);
       std::vector<int> order(size);
       std::iota(order.begin(), order.end(), 0);
       std::size_t count = std::min<std::size_t>(kSuspects, size);

@@ -158,6 +158,7 @@ std::optional<Expr> simplify(Op op, std::span<const Expr> a) {
       if (is(a[0], 0)) return a[1];
       if (is(a[1], 0)) return a[0];
       if (a[1].op() == Op::Neg) return a[0] - a[1].arg(0);
+      if (a[0].op() == Op::Neg) return a[1] - a[0].arg(0);
       break;
     case Op::Sub:
       if (is(a[1], 0)) return a[0];

@@ -64,6 +64,14 @@ std::string to_modelica(const Expr& root) {
     const Expr& n = dag.nodes[i];
     auto arg = [&](std::size_t k, Precedence needed) {
       const std::string& s = text[dag.arguments[i][k]];
+      // Modelica allows a sign only at the start of an arithmetic expression:
+      // a*(-b), a - (-2), but -a*b.
+      bool signed_operand = precedence_of(n.arg(k)) == kUnary;
+      bool leading = k == 0 && (n.op() == Op::Add || n.op() == Op::Sub || n.op() == Op::Mul ||
+                                n.op() == Op::Div);
+      bool arithmetic = n.op() == Op::Add || n.op() == Op::Sub || n.op() == Op::Mul ||
+                        n.op() == Op::Div || n.op() == Op::Pow;
+      if (signed_operand && arithmetic && !leading) return "(" + s + ")";
       return precedence_of(n.arg(k)) < needed ? "(" + s + ")" : s;
     };
     std::string s;

@@ -11,9 +11,11 @@ int check_command(const std::string& file, const std::vector<std::string>& sets,
   const auto& s = model.form.stats;
   std::printf("model %s: structurally sound\n", model.instance.model_name.c_str());
   std::printf("  components:                 %d\n", s.components);
-  std::printf("  equations (flat):           %d\n", s.flat_equations);
-  std::printf("  unknowns (flat):            %d\n", s.flat_unknowns);
+  std::printf("  flat equations:             %d\n", s.raw_equations);
+  std::printf("  flat unknowns:              %d\n", s.raw_unknowns);
   std::printf("  eliminated aliases:         %d\n", s.aliases);
+  std::printf("  equations (after aliases):  %d\n", s.flat_equations);
+  std::printf("  unknowns (after aliases):   %d\n", s.flat_unknowns);
   std::printf("  differentiated equations:   %d\n", s.differentiated_equations);
   std::printf("  dummy derivatives:          %d\n", s.dummy_derivatives);
   std::printf("  structural index:           %d\n", s.structural_index);
@@ -30,7 +32,8 @@ int check_command(const std::string& file, const std::vector<std::string>& sets,
                   symbolic::format_number(slot.start).c_str());
     std::printf("residual equations:\n");
     for (const auto& r : model.form.residuals)
-      std::printf("  0 = %s    [%s]\n", symbolic::to_modelica(r.expr).c_str(), r.description.c_str());
+      std::printf("  0 = %s    [%s]\n", symbolic::to_modelica(r.expr).c_str(),
+                  model.form.describe(r.origin).c_str());
     std::printf("initial conditions:\n");
     for (const auto& c : model.form.initial_conditions)
       std::printf("  0 = %s    [%s]\n", symbolic::to_modelica(c.residual).c_str(), c.description.c_str());

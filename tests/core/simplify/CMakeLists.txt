@@ -1,0 +1,1 @@
+causeway_test(simplify_tests SOURCES aliases_test.cpp DEPENDS causeway_simplify)

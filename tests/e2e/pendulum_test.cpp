@@ -1,0 +1,96 @@
+// End-to-end: examples/mechanics/pendulum_cartesian.yaml, an index-3 DAE.
+// The period is compared with the exact large-amplitude period
+// T = 4*sqrt(L/g)*K(sin(theta0/2)); the constraint and the energy must hold.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "tests/e2e/reference_solutions.hpp"
+#include "tests/e2e/simulation_run.hpp"
+
+namespace causeway::e2e {
+namespace {
+
+constexpr double kMass = 1.0, kLength = 1.0, kGravity = 9.81;
+const double kTheta0 = 30.0 * std::numbers::pi / 180.0;
+
+class PendulumExample : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    run_ = new SimulationRun(simulate("examples/mechanics/pendulum_cartesian.yaml"));
+  }
+  static void TearDownTestSuite() { delete run_; }
+  void SetUp() override {
+    ASSERT_EQ(run_->cli.exit_status, 0) << run_->cli.err;
+    ASSERT_EQ(run_->table.row_count(), 10001u);  // 0 .. 10 s every 1 ms
+  }
+  const CsvTable& table() const { return run_->table; }
+  static SimulationRun* run_;
+};
+SimulationRun* PendulumExample::run_ = nullptr;
+
+TEST_F(PendulumExample, InitialValuesFollowFromTheConstraint) {
+  EXPECT_EQ(table().names(), (std::vector<std::string>{"time", "x", "y", "vx", "vy", "F"}));
+  EXPECT_NEAR(table().value(0, "x"), 0.5, 1e-12);
+  EXPECT_NEAR(table().value(0, "y"), -std::cos(kTheta0), 1e-9);  // the lower branch
+  EXPECT_NEAR(table().value(0, "vx"), 0.0, 1e-12);
+  EXPECT_NEAR(table().value(0, "vy"), 0.0, 1e-9);
+  EXPECT_NEAR(table().value(0, "F"), kMass * kGravity * std::cos(kTheta0), 1e-7);  // 8.4957092 N
+}
+
+TEST_F(PendulumExample, PeriodMatchesTheEllipticIntegral) {
+  const double expected_period =
+      4 * std::sqrt(kLength / kGravity) * elliptic_k(std::sin(kTheta0 / 2));
+  ASSERT_NEAR(expected_period, 2.0409899, 1e-7);  // the netlist's figure, checks elliptic_k
+  // Zero crossings of x by linear interpolation: x'' = -x*F/(m*L) vanishes at
+  // x = 0, so the interpolation error is third order in the 1 ms step.
+  const size_t x = table().column("x");
+  std::vector<double> crossings;
+  for (size_t k = 1; k < table().row_count(); ++k) {
+    double a = table().row(k - 1)[x], b = table().row(k)[x];
+    if ((a > 0) != (b > 0))
+      crossings.push_back(table().time(k - 1) -
+                          a * (table().time(k) - table().time(k - 1)) / (b - a));
+  }
+  ASSERT_GE(crossings.size(), 9u);  // 10 s hold ~4.9 periods, two crossings each
+  EXPECT_NEAR(crossings.front(), expected_period / 4, 1e-5 * expected_period);
+  double period = (crossings.back() - crossings.front()) / ((crossings.size() - 1) / 2.0);
+  EXPECT_NEAR(period / expected_period, 1.0, 1e-5);
+  // x = -0.5 at T/2 and 0.5 again at T.
+  EXPECT_NEAR(table().value_at(std::round(expected_period / 2 * 1000) / 1000, "x"), -0.5, 1e-4);
+  EXPECT_NEAR(table().value_at(std::round(expected_period * 1000) / 1000, "x"), 0.5, 1e-4);
+}
+
+TEST_F(PendulumExample, ConstraintDoesNotDrift) {
+  double max_drift = 0;
+  for (size_t k = 0; k < table().row_count(); ++k) {
+    double x = table().value(k, "x"), y = table().value(k, "y");
+    max_drift = std::max(max_drift, std::abs(x * x + y * y - kLength * kLength));
+  }
+  EXPECT_LT(max_drift, 1e-6);
+}
+
+TEST_F(PendulumExample, EnergyIsConserved) {
+  const double initial_energy = -kMass * kGravity * kLength * std::cos(kTheta0);  // -8.4957092 J
+  for (size_t k = 0; k < table().row_count(); ++k) {
+    double vx = table().value(k, "vx"), vy = table().value(k, "vy");
+    double energy = kMass * kGravity * table().value(k, "y") + kMass * (vx * vx + vy * vy) / 2;
+    ASSERT_NEAR(energy, initial_energy, 1e-5 * std::abs(initial_energy))
+        << "t = " << table().time(k);
+  }
+}
+
+TEST_F(PendulumExample, RodForceBalancesGravityAndCentripetalForce) {
+  // Radial balance: F = m*g*cos(theta) + m*v^2/L with cos(theta) = -y/L.
+  for (size_t k = 0; k < table().row_count(); k += 100) {
+    double vx = table().value(k, "vx"), vy = table().value(k, "vy");
+    double expected = kMass * kGravity * (-table().value(k, "y") / kLength) +
+                      kMass * (vx * vx + vy * vy) / kLength;
+    ASSERT_NEAR(table().value(k, "F"), expected, 1e-5) << "t = " << table().time(k);
+  }
+}
+
+}  // namespace
+}  // namespace causeway::e2e
