@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   simulate->add_option("--max-step", sim.max_step, "Largest step the solver may take");
   simulate->add_option("--outputs", sim.outputs, "Variables to write: comma-separated names or * patterns");
   simulate->add_flag("--event-rows", sim.event_rows, "Add rows just before and after each event");
+  simulate->add_option("--max-events", sim.max_events,
+                       "Events in a vanishing time interval before the run stops as chattering (default 100)");
   simulate->add_flag("--stats", sim.stats, "Print timings and solver statistics to stderr");
   simulate->add_flag("-q,--quiet", sim.quiet, "No progress or notes on stderr");
 

@@ -21,8 +21,10 @@ namespace {
 // A coefficient we may divide by: free of unknowns and non-zero for the
 // parameter values of this run.
 bool safe_divisor(const WorkingSystem& system, const Expr& coefficient) {
+  // Only parameters: a discrete symbol (a relation's value) may switch the
+  // coefficient to zero at an event.
   for (SymbolId s : symbolic::symbols_of(coefficient))
-    if (system.find(s) >= 0) return false;
+    if (!system.parameter_values.count(s)) return false;
   if (symbolic::contains_op(coefficient, symbolic::Op::Time)) return false;
   double value = system.value_of_parameters(coefficient);
   return std::isfinite(value) && std::abs(value) > 1e-300;

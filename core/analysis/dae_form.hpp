@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/common/source_location.hpp"
+#include "core/events/hybrid_system.hpp"
 #include "core/flatten/flat_system.hpp"
 #include "core/simplify/aliases.hpp"
 #include "core/symbolic/expr.hpp"
@@ -78,6 +79,7 @@ struct DaeForm {
   std::vector<InitialCondition> initial_conditions;  // as many as differential slots, once complete
   std::vector<std::string> notes;           // for the user (e.g. states fixed at start)
   std::vector<flatten::FlatEquation> sources;  // the flat equations origins point at
+  events::HybridSystem hybrid;  // the discrete part (empty for a purely continuous model)
   // Every variable name of the model with its defining symbol, in declaration
   // order, for output selection: slots, derivatives, assignments, aliases.
   std::vector<std::pair<std::string, symbolic::SymbolId>> declared_order;

@@ -13,7 +13,8 @@ bool all_finite(const double* values, std::size_t count) {
   return true;
 }
 
-CompiledDae::CompiledDae(const analysis::DaeForm& form) : form_(form), layout_(form) {
+CompiledDae::CompiledDae(const analysis::DaeForm& form, EventProgram* events)
+    : form_(form), events_(events && !events->empty() ? events : nullptr), layout_(form) {
   std::vector<Expr> residuals;
   for (const auto& r : form.residuals) residuals.push_back(r.expr);
   TapeBuilder builder = layout_.builder();
@@ -37,6 +38,32 @@ CompiledDae::CompiledDae(const analysis::DaeForm& form) : form_(form), layout_(f
   jacobian_memory_ = jacobian_tape_.fresh_memory();
   layout_.write_parameters(form, residual_memory_.data());
   layout_.write_parameters(form, jacobian_memory_.data());
+  load_discrete_values();
+}
+
+void CompiledDae::load_discrete_values() {
+  if (!events_) return;
+  layout_.write_discretes(events_->values().data(), residual_memory_.data());
+  layout_.write_discretes(events_->values().data(), jacobian_memory_.data());
+}
+
+bool CompiledDae::roots(double t, const double* y, const double* yp, double* g) {
+  events_->roots(t, y, yp, g);
+  return all_finite(g, events_->root_count());
+}
+
+double CompiledDae::next_time_event(double t) const {
+  return events_ ? events_->next_time_event(t) : solve::DaeProblem::next_time_event(t);
+}
+
+void CompiledDae::handle_event(double t, double* y, double* yp, const int* roots_found) {
+  if (!events_) return;
+  events_->handle_event(t, y, yp, roots_found);
+  load_discrete_values();
+}
+
+bool CompiledDae::relations_changed(double t, const double* y, const double* yp) {
+  return events_ && events_->relations_changed(t, y, yp);
 }
 
 void CompiledDae::load(double t, const double* y, const double* yp, std::vector<double>& memory) const {

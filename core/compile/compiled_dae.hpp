@@ -2,6 +2,7 @@
 // The DaeForm compiled to tapes: F(t, y, y') and its iteration matrix
 // dF/dy + cj dF/dy', for IDA.
 #include "core/analysis/dae_form.hpp"
+#include "core/compile/event_program.hpp"
 #include "core/compile/input_layout.hpp"
 #include "core/compile/sparse_jacobian.hpp"
 #include "core/compile/tape.hpp"
@@ -11,7 +12,9 @@ namespace causeway::compile {
 
 class CompiledDae : public solve::DaeProblem {
  public:
-  explicit CompiledDae(const analysis::DaeForm& form);
+  // `events`: the model's discrete part (may be null for a continuous model);
+  // it must outlive this object.
+  explicit CompiledDae(const analysis::DaeForm& form, EventProgram* events = nullptr);
 
   int size() const override { return static_cast<int>(form_.slots.size()); }
   bool residual(double t, const double* y, const double* yp, double* r) override;
@@ -21,12 +24,23 @@ class CompiledDae : public solve::DaeProblem {
   std::string unknown_name(int k) const override { return form_.slots[k].name; }
   double nominal(int k) const override { return form_.slots[k].nominal; }
 
+  int root_count() const override { return events_ ? events_->root_count() : 0; }
+  bool roots(double t, const double* y, const double* yp, double* g) override;
+  std::string root_name(int k) const override { return events_->root_name(k); }
+  double next_time_event(double t) const override;
+  void handle_event(double t, double* y, double* yp, const int* roots_found) override;
+  bool relations_changed(double t, const double* y, const double* yp) override;
+  std::string changed_relation() const override { return events_ ? events_->changed_relation() : ""; }
+  // Copies the event program's current discrete values into the tapes.
+  void load_discrete_values();
+
   std::size_t tape_instructions() const { return residual_tape_.instructions() + jacobian_tape_.instructions(); }
 
  private:
   void load(double t, const double* y, const double* yp, std::vector<double>& memory) const;
 
   const analysis::DaeForm& form_;
+  EventProgram* events_;
   InputLayout layout_;
   Tape residual_tape_, jacobian_tape_;
   std::vector<double> residual_memory_, jacobian_memory_;

@@ -60,6 +60,11 @@ bool InitialProblem::jacobian(const double* x, double* values) {
   return all_finite(values, outputs.size());
 }
 
+void InitialProblem::load_discrete_values(const std::vector<double>& values) {
+  layout_.write_discretes(values.data(), residual_memory_.data());
+  layout_.write_discretes(values.data(), jacobian_memory_.data());
+}
+
 std::string InitialProblem::unknown_name(int k) const {
   const int n = static_cast<int>(form_.slots.size());
   if (k < n) return form_.slots[k].name;

@@ -22,6 +22,8 @@ class InitialProblem : public solve::NonlinearProblem {
 
   // Start guess from the start values; y' = 0.
   std::vector<double> start_guess() const;
+  // Takes the discrete values (relations, discrete variables) to solve with.
+  void load_discrete_values(const std::vector<double>& values);
   // Splits a solution into IDA's y and y' (algebraic y' = 0).
   void split(const std::vector<double>& x, std::vector<double>& y, std::vector<double>& yp) const;
 

@@ -20,6 +20,8 @@ Expr VariableExpressions::of(symbolic::SymbolId symbol) const {
   return found ? *found : Expr::symbol(symbol);
 }
 
+Expr VariableExpressions::in_slots(const Expr& e) const { return symbolic::substitute(e, replacement_); }
+
 OutputEvaluator::OutputEvaluator(const analysis::DaeForm& form, const std::vector<Expr>& outputs)
     : layout_(form) {
   tape_ = layout_.builder().build(outputs);
@@ -31,6 +33,7 @@ void OutputEvaluator::evaluate(double t, const double* y, const double* yp, doub
   std::memcpy(memory_.data() + layout_.y(0), y, layout_.slots * sizeof(double));
   std::memcpy(memory_.data() + layout_.yp(0), yp, layout_.slots * sizeof(double));
   memory_[layout_.time()] = t;
+  if (discrete_) layout_.write_discretes(discrete_->data(), memory_.data());
   tape_.run(memory_.data());
   const auto& outputs = tape_.outputs();
   for (std::size_t k = 0; k < outputs.size(); ++k) values[k] = memory_[outputs[k]];

@@ -112,11 +112,19 @@ void set_equations(const std::vector<Element>& set, const SourceLocation& where,
                          where);
     }
     // Potentials (and signal values) are equal; one equation per extra member.
-    const Variable* reference = members.front().first;
-    for (std::size_t k = 1; k < members.size(); ++k) {
-      if (members[k].first == reference) continue;
-      out.push_back({reference->expr(), members[k].first->expr(), "connection", where,
-                     "potentials of {" + set_text + "} are equal"});
+    // A signal set is written `input = driver`, so that a discrete input reads
+    // as assigned by its driving output.
+    const bool signal = variable->role == ConnectorRole::Input || variable->role == ConnectorRole::Output;
+    std::size_t driver = 0;
+    if (signal)
+      for (std::size_t k = 0; k < members.size(); ++k)
+        if ((members[k].first->role == ConnectorRole::Output) != members[k].second->outside) driver = k;
+    const Variable* reference = members[driver].first;
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      if (k == driver || members[k].first == reference) continue;
+      Expr member = members[k].first->expr();
+      out.push_back({signal ? member : reference->expr(), signal ? reference->expr() : member,
+                     "connection", where, "potentials of {" + set_text + "} are equal"});
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/common/source_location.hpp"
+#include "core/model/equation.hpp"
 #include "core/model/variable.hpp"
 #include "core/symbolic/expr.hpp"
 
@@ -31,6 +32,8 @@ struct FlatVariable {
   model::StateSelect state_select = model::StateSelect::Default;
   std::string component;  // path of the declaring component
   SourceLocation where;
+  bool discrete = false;  // constant between events (Boolean, Integer, or declared discrete)
+  model::ValueKind kind = model::ValueKind::Real;
 };
 
 struct FlatEquation {
@@ -50,6 +53,7 @@ struct FlatSystem {
   std::vector<FlatVariable> variables;
   std::vector<FlatEquation> equations;
   std::vector<FlatEquation> initial_equations;
+  std::vector<model::WhenClause> whens;  // when clauses, in declaration order
 
   // Modelica-like listing (used by `causeway flatten`).
   std::string to_string() const;

@@ -20,12 +20,17 @@ void collect(model::Component& c, FlatSystem& flat) {
                                  p->description, p->binding, 0.0, p->where});
     for (const auto& v : x->variables())
       flat.variables.push_back({v->symbol, symbolic::symbol_name(v->symbol), v->unit, v->start,
-                                v->fixed, v->nominal, v->state_select, path, v->where});
+                                v->fixed, v->nominal, v->state_select, path, v->where,
+                                v->variability == model::Variability::Discrete, v->kind});
     if (!x->is_connector()) {
       model::Equations eq;
       x->collect_equations(eq);
       for (auto& e : eq.list())
         flat.equations.push_back({e.lhs, e.rhs, e.origin, e.where.known() ? e.where : x->where(), e.text});
+      for (auto& w : eq.whens()) {
+        if (!w.where.known()) w.where = x->where();
+        flat.whens.push_back(std::move(w));
+      }
       for (const auto& e : x->initial_equations())
         flat.initial_equations.push_back({e.lhs, e.rhs, path, e.where, e.text});
     }

@@ -7,6 +7,7 @@
 #include "core/common/error.hpp"
 #include "core/instantiate/scope.hpp"
 #include "core/instantiate/type_resolver.hpp"
+#include "core/model/records.hpp"
 #include "core/model/registry.hpp"
 #include "core/netlist/evaluate.hpp"
 #include "core/netlist/expression_parser.hpp"
@@ -107,9 +108,9 @@ class Instantiator {
     }
     for (const auto& e : decl.equations) {
       if (e.when)
-        throw ModelError("when equations are not supported yet (hybrid models come with events)", e.where,
-                         target.path());
-      target.add_equation(equation(*e.equation, self));
+        target.add_when(when_clause(*e.when, self));
+      else
+        target.add_equation(equation(*e.equation, self));
     }
     for (const auto& e : decl.initial) target.add_initial_equation(equation(e, self));
     for (const auto& c : decl.connections) add_connections(c, self);
@@ -119,6 +120,29 @@ class Instantiator {
     auto resolve = [&](const netlist::ExprNode& n) { return scope.symbolic(n); };
     return {netlist::to_symbolic(*e.lhs, resolve), netlist::to_symbolic(*e.rhs, resolve),
             scope.component().path(), e.where, e.text};
+  }
+
+  model::WhenClause when_clause(const netlist::WhenDecl& w, const Scope& scope) {
+    auto resolve = [&](const netlist::ExprNode& n) { return scope.symbolic(n); };
+    model::WhenClause clause;
+    clause.condition = netlist::to_symbolic(*w.condition, resolve);
+    clause.origin = scope.component().path();
+    clause.where = w.where;
+    clause.text = w.condition_text;
+    for (const auto& statement : w.body) {
+      if (statement.equation) {
+        clause.equations.push_back(equation(*statement.equation, scope));
+        continue;
+      }
+      const auto& r = *statement.reinit;
+      Expr variable = netlist::to_symbolic(*r.variable, resolve);
+      if (!variable.is_symbol() || parameters_.find(variable.symbol_id()))
+        throw ModelError("reinit needs a state variable, not '" + netlist::to_string(*r.variable) + "'",
+                         r.where, scope.component().path());
+      clause.reinits.push_back({variable, netlist::to_symbolic(*r.value, resolve)});
+    }
+    for (const auto& e : w.elsewhen) clause.elsewhen.push_back(when_clause(e, scope));
+    return clause;
   }
 
   netlist::NumericResolver numeric_resolver(const Scope& scope) {
@@ -280,7 +304,47 @@ class Instantiator {
       v->where = m.name.where;
       return;
     }
+    if (apply_record(*target, key, m.value, outer)) return;
     unknown_member(*target, key, m.name.where);
+  }
+
+  // A record parameter (records.hpp): `key` names the record fields' common
+  // prefix; the value is a record's name or a mapping of fields.
+  bool apply_record(Component& c, const std::string& key, const ValueSyntax& value, const Scope& outer) {
+    std::string prefix = key + ".";
+    bool has_fields = false;
+    for (const auto& p : c.parameters()) has_fields = has_fields || p->name.rfind(prefix, 0) == 0;
+    if (!has_fields) return false;
+    if (value.kind == ValueSyntax::Kind::Mapping) {
+      for (const auto& [field, field_value] : value.fields) {
+        model::Parameter* p = c.find_parameter(prefix + field.value);
+        if (!p) unknown_member(c, prefix + field.value, field.where);
+        p->binding = value_in_scope(field_value, p->unit, outer);
+        p->where = field.where;
+      }
+      return true;
+    }
+    if (value.kind != ValueSyntax::Kind::String)
+      throw ModelError("'" + key + "' is a record: give a record's name or a mapping of its fields",
+                       value.where, c.path());
+    const auto& records = model::RecordRegistry::global();
+    const model::RecordEntry* record = records.find(value.text);
+    if (!record) {
+      auto found = records.lookup_suffix(value.text);
+      if (found.size() == 1) record = records.find(found[0]);
+    }
+    if (!record) {
+      std::string hint;
+      for (const auto& n : closest_names(value.text, records.names())) hint += (hint.empty() ? "" : ", ") + n;
+      throw ModelError("unknown record '" + value.text + "'" + (hint.empty() ? "" : "; did you mean " + hint + "?"),
+                       value.where, c.path());
+    }
+    for (const auto& [field, number] : record->fields)
+      if (model::Parameter* p = c.find_parameter(prefix + field)) {
+        p->binding = Expr(number);
+        p->where = value.where;
+      }
+    return true;
   }
 
   bool boolean(const ValueSyntax& v) {

@@ -102,6 +102,9 @@ void Component::collect_equations(Equations& eq) const {
   for (std::size_t k = first; k < eq.list().size(); ++k)
     if (eq.list()[k].origin.empty()) eq.list()[k].origin = origin;
   for (const Equation& e : extra_equations_) eq.add(e);
+  for (auto& w : eq.whens())
+    if (w.origin.empty()) w.origin = origin;
+  for (const WhenClause& w : extra_whens_) eq.add_when(w);
 }
 
 void Component::assign_names(const std::string& prefix) {
@@ -134,6 +137,27 @@ Expr Component::variable(const std::string& name, const std::string& unit,
   return add_variable(name, unit, options).expr();
 }
 
+Expr Component::boolean_variable(const std::string& name, const VariableOptions& options) {
+  Variable& v = add_variable(name, "", options);
+  v.variability = Variability::Discrete;
+  v.kind = ValueKind::Boolean;
+  return v.expr();
+}
+
+Expr Component::integer_variable(const std::string& name, const VariableOptions& options) {
+  Variable& v = add_variable(name, "", options);
+  v.variability = Variability::Discrete;
+  v.kind = ValueKind::Integer;
+  return v.expr();
+}
+
+Expr Component::discrete_variable(const std::string& name, const std::string& unit,
+                                  const VariableOptions& options) {
+  Variable& v = add_variable(name, unit, options);
+  v.variability = Variability::Discrete;
+  return v.expr();
+}
+
 Expr Component::potential(const std::string& name, const std::string& unit) {
   Variable& v = add_variable(name, unit);
   v.role = ConnectorRole::Potential;
@@ -146,9 +170,12 @@ Expr Component::flow(const std::string& name, const std::string& unit) {
   return v.expr();
 }
 
-Expr Component::signal(ConnectorRole role, const std::string& unit) {
+Expr Component::signal(ConnectorRole role, const std::string& unit, ValueKind kind) {
   Variable& v = add_variable("", unit);
   v.role = role;
+  v.kind = kind;
+  // Boolean and Integer signals change only at events.
+  if (kind != ValueKind::Real) v.variability = Variability::Discrete;
   return v.expr();
 }
 

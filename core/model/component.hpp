@@ -80,6 +80,7 @@ class Component {
   // (`connectors: {p: R1.p}`): find_child(name) then gives the inner one.
   void expose_connector(const std::string& name, Component& inner);
   void add_equation(Equation equation) { extra_equations_.push_back(std::move(equation)); }
+  void add_when(WhenClause clause) { extra_whens_.push_back(std::move(clause)); }
   void add_initial_equation(Equation equation) { initial_equations_.push_back(std::move(equation)); }
   // All equations of this component: equations() then the added ones.
   void collect_equations(Equations& eq) const;
@@ -102,10 +103,17 @@ class Component {
                          const std::string& description);
   Expr variable(const std::string& name, const std::string& unit,
                 const VariableOptions& options = {});
+  // Discrete-time variables: constant between events (Modelica Boolean,
+  // Integer, or a Real assigned in a when clause).
+  Expr boolean_variable(const std::string& name, const VariableOptions& options = {});
+  Expr integer_variable(const std::string& name, const VariableOptions& options = {});
+  Expr discrete_variable(const std::string& name, const std::string& unit,
+                         const VariableOptions& options = {});
   Expr potential(const std::string& name, const std::string& unit);
   Expr flow(const std::string& name, const std::string& unit);
   // A connector whose value is the connector itself (RealInput u, RealOutput y).
-  Expr signal(ConnectorRole role, const std::string& unit);
+  Expr signal(ConnectorRole role, const std::string& unit,
+             ValueKind kind = ValueKind::Real);
 
   void connect(Component& a, Component& b) { add_connection({{&a, &b}, {}}); }
 
@@ -128,6 +136,7 @@ class Component {
   std::vector<std::unique_ptr<Variable>> variables_;
   std::vector<std::unique_ptr<Component>> children_;
   std::vector<Equation> extra_equations_;
+  std::vector<WhenClause> extra_whens_;
   std::vector<Equation> initial_equations_;
   std::vector<Connection> connections_;
   std::vector<std::pair<std::string, Component*>> exposed_;

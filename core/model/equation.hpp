@@ -19,14 +19,35 @@ struct Equation {
   symbolic::Expr residual() const { return lhs - rhs; }
 };
 
+// reinit(x, value) in a when clause: the state x restarts from value.
+struct Reinit {
+  symbolic::Expr variable;  // a variable symbol
+  symbolic::Expr value;
+};
+
+// when condition then equations; reinits; elsewhen ... end when (Modelica 8.3.5).
+// The equations assign discrete variables (lhs) when the condition becomes true.
+struct WhenClause {
+  symbolic::Expr condition;
+  std::vector<Equation> equations;
+  std::vector<Reinit> reinits;
+  std::vector<WhenClause> elsewhen;  // tried in order when `condition` does not fire
+  std::string origin;
+  SourceLocation where;
+  std::string text;  // the condition as written
+};
+
 // Collects equations while a component states them.
 class Equations {
  public:
   void add(Equation equation) { list_.push_back(std::move(equation)); }
+  void add_when(WhenClause clause) { whens_.push_back(std::move(clause)); }
   std::vector<Equation>& list() { return list_; }
+  std::vector<WhenClause>& whens() { return whens_; }
 
  private:
   std::vector<Equation> list_;
+  std::vector<WhenClause> whens_;
 };
 
 }  // namespace causeway::model

@@ -20,6 +20,7 @@ const char* to_string(StateSelect s);
 enum class ConnectorRole { None, Potential, Flow, Input, Output };
 
 enum class Variability { Continuous, Discrete };
+enum class ValueKind { Real, Integer, Boolean };
 
 struct Parameter {
   std::string name;  // local name in its component
@@ -43,9 +44,10 @@ struct Variable {
   std::string description;
   ConnectorRole role = ConnectorRole::None;
   Variability variability = Variability::Continuous;
+  ValueKind kind = ValueKind::Real;
   std::optional<symbolic::Expr> start;  // over parameters
   bool fixed = false;
-  std::optional<double> nominal;
+  std::optional<double> nominal{};
   StateSelect state_select = StateSelect::Default;
   SourceLocation where;
   Component* owner = nullptr;
@@ -55,9 +57,9 @@ struct Variable {
 
 // What a component passes when declaring a variable.
 struct VariableOptions {
-  std::optional<double> start;
+  std::optional<double> start{};
   bool fixed = false;
-  std::optional<double> nominal;
+  std::optional<double> nominal{};
   StateSelect state_select = StateSelect::Default;
   std::string description;
 };

@@ -6,6 +6,8 @@
 #include "core/analysis/analyze.hpp"
 #include "core/common/error.hpp"
 #include "core/compile/compiled_dae.hpp"
+#include "core/compile/event_program.hpp"
+#include "core/events/partition.hpp"
 #include "core/compile/initial_problem.hpp"
 #include "core/compile/output_evaluator.hpp"
 #include "core/flatten/flatten.hpp"
@@ -66,10 +68,13 @@ BuiltModel build_model(const std::string& file, const std::vector<instantiate::P
   const int flat_equations = static_cast<int>(flat.equations.size());
   const int flat_unknowns = static_cast<int>(flat.variables.size());
   if (keep_raw) built.raw = flat;
+  events::HybridSystem hybrid = events::partition(flat);
   built.timings.flatten = clock.lap();
   built.simplified = simplify::eliminate_aliases(std::move(flat));
   built.timings.simplify = clock.lap();
   built.form = analysis::analyze(built.simplified);
+  built.form.hybrid = std::move(hybrid);
+  built.hybrid_copy_for_listing = built.form.hybrid;
   built.timings.analyze = clock.lap();
   built.form.stats.components = built.instance.component_count;
   built.form.stats.raw_equations = flat_equations;
@@ -97,8 +102,12 @@ SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
     for (const auto& o : model.instance.outputs) patterns.push_back(o.pattern);
   std::vector<SelectedOutput> outputs = select_outputs(patterns, model.declared);
 
+  integration.event_rows = options.event_rows;
+  integration.max_events_in_vanishing_interval = options.max_events;
+
   Stopwatch clock;
-  compile::CompiledDae dae(form);
+  compile::EventProgram events(form);
+  compile::CompiledDae dae(form, &events);
   compile::VariableExpressions expressions(form);
   std::vector<symbolic::Expr> output_exprs;
   std::vector<std::string> names;
@@ -107,11 +116,27 @@ SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
     names.push_back(o.name);
   }
   compile::OutputEvaluator evaluator(form, output_exprs);
+  evaluator.bind_discrete_values(&events.values());
   compile::InitialProblem initial(form, integration.start_time);
   model.timings.compile = clock.lap();
 
   std::vector<double> x = initial.start_guess();
-  solve::NewtonResult newton = solve::newton_solve(initial, x);
+  std::vector<double> y, yp;
+  initial.split(x, y, yp);
+  if (!events.empty()) events.initialize(integration.start_time, y.data(), yp.data());
+  solve::NewtonResult newton;
+  // Relations decided from the start values may be wrong at the solution:
+  // re-decide them there and solve again (Modelica's initial event iteration).
+  for (int round = 0;; ++round) {
+    initial.load_discrete_values(events.values());
+    newton = solve::newton_solve(initial, x);
+    if (!newton.converged || events.empty()) break;
+    initial.split(x, y, yp);
+    if (!events.relations_changed(integration.start_time, y.data(), yp.data())) break;
+    if (round == 10) throw ModelError("initialization: the relations do not settle");
+    events.handle_event(integration.start_time, y.data(), yp.data(), nullptr);
+  }
+  dae.load_discrete_values();
   if (!newton.converged) {
     std::string worst;
     for (int e : newton.worst_equations) worst += "\n      " + initial.equation_name(e);
@@ -122,7 +147,6 @@ SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
                      (worst.empty() ? "" : "; largest residuals in:" + worst) +
                      "\n  hint: give better start values or initial equations");
   }
-  std::vector<double> y, yp;
   initial.split(x, y, yp);
   model.timings.initialize = clock.lap();
 
@@ -146,6 +170,8 @@ SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
   result.residual_evaluations = stats.residual_evaluations;
   result.jacobian_evaluations = stats.jacobian_evaluations;
   result.newton_iterations = newton.iterations;
+  result.events = stats.events;
+  result.zero_crossing_functions = events.root_count();
   return result;
 }
 

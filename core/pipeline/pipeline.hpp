@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/analysis/dae_form.hpp"
+#include "core/events/hybrid_system.hpp"
 #include "core/flatten/flat_system.hpp"
 #include "core/instantiate/instance.hpp"
 #include "core/simplify/aliases.hpp"
@@ -24,6 +25,7 @@ struct BuiltModel {
   // Every variable in declaration order (before simplification), for outputs.
   std::vector<std::pair<std::string, symbolic::SymbolId>> declared;
   flatten::FlatSystem raw;  // kept only when asked (flatten --raw)
+  events::HybridSystem hybrid_copy_for_listing;  // the discrete part, for `flatten`
   simplify::SimplifiedSystem simplified;
   analysis::DaeForm form;
   Timings timings;
@@ -38,6 +40,8 @@ struct SimulationOptions {
   std::optional<double> start_time, stop_time, interval, tolerance, max_step;
   std::vector<std::string> outputs;        // patterns; empty → the netlist's, or all
   bool progress = true;
+  bool event_rows = false;                 // rows just before and after each event
+  int max_events = 100;                    // in a vanishing interval: chattering
 };
 
 struct SimulationResult {
@@ -48,6 +52,8 @@ struct SimulationResult {
   long residual_evaluations = 0;
   long jacobian_evaluations = 0;
   int newton_iterations = 0;
+  long events = 0;
+  int zero_crossing_functions = 0;
 };
 
 // Compiles, initializes and integrates; writes the CSV as it goes.

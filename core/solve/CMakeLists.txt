@@ -1,4 +1,4 @@
 causeway_library(causeway_solve
   SOURCES solver_error.cpp progress.cpp csv_writer.cpp klu_solver.cpp newton.cpp
-          ida_session.cpp ida_integrator.cpp
+          ida_session.cpp ida_integrator.cpp dae_problem.cpp event_handler.cpp
   DEPENDS causeway_common causeway_sundials fmt::fmt)

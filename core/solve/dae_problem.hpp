@@ -33,6 +33,25 @@ class DaeProblem {
   virtual std::string unknown_name(int k) const = 0;
   // Typical magnitude of unknown k (for absolute tolerances), > 0.
   virtual double nominal(int k) const { return 1.0; }
+
+  // Events, for hybrid models; a continuous model keeps these defaults.
+  // Zero-crossing functions g_k(t, y, y') located by root finding.
+  virtual int root_count() const { return 0; }
+  virtual bool roots(double t, const double* y, const double* yp, double* g) { return true; }
+  // For messages: the relation behind root k, with its component and line.
+  virtual std::string root_name(int k) const { return {}; }
+  // The first time event strictly after t (+infinity when none): known ahead,
+  // hit exactly as a stop time, never searched for.
+  virtual double next_time_event(double t) const;
+  // The event at t: `roots_found[k]` is +1/-1 for the functions that crossed
+  // upward/downward (nullptr for a time event). Updates the discrete state and
+  // may re-initialize states in y. The solver then makes y, y' consistent.
+  virtual void handle_event(double t, double* y, double* yp, const int* roots_found) {}
+  // After consistent re-initialization: whether a relation changed again, so
+  // that another event iteration at the same t is needed.
+  virtual bool relations_changed(double t, const double* y, const double* yp) { return false; }
+  // For messages: the relation relations_changed last found changed.
+  virtual std::string changed_relation() const { return {}; }
 };
 
 // A square nonlinear system G(x) = 0 (consistent initialization).

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/solve/event_handler.hpp"
 #include "core/solve/ida_session.hpp"
 #include "core/solve/progress.hpp"
 
@@ -57,6 +58,100 @@ OutputGrid output_grid(const IntegrationOptions& options) {
   return grid;
 }
 
+namespace {
+
+// The problem plus one unknown z with z' = 0, for models whose unknowns were
+// all solved symbolically but whose events still need a clock.
+class PaddedProblem : public DaeProblem {
+ public:
+  explicit PaddedProblem(DaeProblem& inner) : inner_(inner) {
+    pattern_.size = 1;
+    pattern_.column_starts = {0, 1};
+    pattern_.row_indices = {0};
+  }
+  int size() const override { return 1; }
+  bool residual(double, const double*, const double* yp, double* r) override {
+    r[0] = yp[0];
+    return true;
+  }
+  const SparsityPattern& jacobian_pattern() const override { return pattern_; }
+  bool jacobian(double, const double*, const double*, double cj, double* values) override {
+    values[0] = cj;
+    return true;
+  }
+  std::vector<double> differential_ids() const override { return {1.0}; }
+  std::string unknown_name(int) const override { return "(clock)"; }
+  int root_count() const override { return inner_.root_count(); }
+  bool roots(double t, const double* y, const double* yp, double* g) override {
+    return inner_.roots(t, y + 1, yp + 1, g);
+  }
+  std::string root_name(int k) const override { return inner_.root_name(k); }
+  double next_time_event(double t) const override { return inner_.next_time_event(t); }
+  void handle_event(double t, double* y, double* yp, const int* roots_found) override {
+    inner_.handle_event(t, y + 1, yp + 1, roots_found);
+  }
+  bool relations_changed(double t, const double* y, const double* yp) override {
+    return inner_.relations_changed(t, y + 1, yp + 1);
+  }
+  std::string changed_relation() const override { return inner_.changed_relation(); }
+
+ private:
+  DaeProblem& inner_;
+  SparsityPattern pattern_;
+};
+
+class PaddedSink : public OutputSink {
+ public:
+  explicit PaddedSink(OutputSink& inner) : inner_(inner) {}
+  void write(double t, const double* y, const double* yp) override { inner_.write(t, y + 1, yp + 1); }
+
+ private:
+  OutputSink& inner_;
+};
+
+}  // namespace
+
+static IntegrationStats integrate_padded(DaeProblem& problem, std::vector<double>& y,
+                                         std::vector<double>& yp,
+                                  const IntegrationOptions& options, OutputSink& sink,
+                                  const OutputGrid& grid, IntegrationStats stats) {
+  const int size = problem.size();
+  Progress progress(grid.start_time, grid.stop_time, options.progress);
+  IdaSession session(problem, options);
+  session.init(grid.start_time, y.data(), yp.data());
+  EventHandler events(problem, session, options, sink, stats);
+  double next_event = problem.next_time_event(grid.start_time);
+  session.set_stop_time(std::min(next_event, grid.stop_time));
+  for (long row = 1; row < grid.rows;) {
+    double t_out = grid.time(row);
+    IdaSession::Advance reached = session.advance(t_out);
+    // IDA may report reaching t_out rather than the stop time when both coincide.
+    bool time_event = reached.time == next_event && next_event < grid.stop_time;
+    if (reached.stop == IdaSession::Stop::Root || time_event) {
+      double next_output = row + 1 < grid.rows ? grid.time(row + 1) : grid.stop_time;
+      events.handle(reached.time, reached.stop == IdaSession::Stop::Root ? &reached.roots_found : nullptr,
+                    reached.time < t_out ? t_out : next_output);
+      next_event = problem.next_time_event(reached.time);
+      session.set_stop_time(std::min(next_event, grid.stop_time));
+    }
+    if (reached.time >= t_out) {
+      sink.write(t_out, session.y(), session.yp());
+      ++stats.output_rows;
+      ++row;
+      progress.update(t_out, session.steps());
+    }
+  }
+  progress.finish();
+  std::copy(session.y(), session.y() + size, y.begin());
+  std::copy(session.yp(), session.yp() + size, yp.begin());
+  int rows = stats.output_rows;
+  long event_count = stats.events;
+  stats = session.stats();
+  stats.output_rows = rows;
+  stats.events = event_count;
+  return stats;
+}
+
 IntegrationStats integrate(DaeProblem& problem, std::vector<double>& y, std::vector<double>& yp,
                            const IntegrationOptions& options, OutputSink& sink) {
   OutputGrid grid = output_grid(options);
@@ -68,29 +163,16 @@ IntegrationStats integrate(DaeProblem& problem, std::vector<double>& y, std::vec
   sink.write(grid.time(0), y.data(), yp.data());
   stats.output_rows = 1;
   if (grid.rows == 1) return stats;
-  if (size == 0) {  // nothing to integrate; IDA rejects empty vectors
-    for (long row = 1; row < grid.rows; ++row) sink.write(grid.time(row), y.data(), yp.data());
-    stats.output_rows = static_cast<int>(grid.rows);
-    return stats;
+  if (size == 0) {
+    // IDA rejects empty vectors, but a model without unknowns may still have
+    // events (a limiter on a ramp): integrate one dummy state z' = 0 beside it.
+    PaddedProblem padded(problem);
+    PaddedSink padded_sink(sink);
+    std::vector<double> y1{0.0}, yp1{0.0};
+    return integrate_padded(padded, y1, yp1, options, padded_sink, grid, stats);
   }
 
-  Progress progress(grid.start_time, grid.stop_time, options.progress);
-  IdaSession session(problem, options);
-  session.init(grid.start_time, y.data(), yp.data());
-  for (long row = 1; row < grid.rows; ++row) {
-    double time = grid.time(row);
-    session.advance_to(time);
-    sink.write(time, session.y(), session.yp());
-    ++stats.output_rows;
-    progress.update(time, session.steps());
-  }
-  progress.finish();
-  std::copy(session.y(), session.y() + size, y.begin());
-  std::copy(session.yp(), session.yp() + size, yp.begin());
-  int rows = stats.output_rows;
-  stats = session.stats();
-  stats.output_rows = rows;
-  return stats;
+  return integrate_padded(problem, y, yp, options, sink, grid, stats);
 }
 
 }  // namespace causeway::solve

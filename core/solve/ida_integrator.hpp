@@ -15,10 +15,16 @@ struct IntegrationOptions {
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 0;  // 0: relative_tolerance * nominal(k) for unknown k
   double max_step = 0;            // 0: no limit
-  bool progress = true;           // progress on stderr for runs longer than ~1 s
+  bool progress = true;  // progress on stderr for runs longer than ~1 s
+  // Events: a row just before and just after each event (same time).
+  bool event_rows = false;
+  // More events than this within a vanishing interval is chattering: the run
+  // stops (exit 3) naming the relation.
+  int max_events_in_vanishing_interval = 100;
 };
 
 struct IntegrationStats {
+  long events = 0;
   long steps = 0, residual_evaluations = 0, jacobian_evaluations = 0, nonlinear_iterations = 0,
        error_test_failures = 0, nonlinear_failures = 0;
   int output_rows = 0;

@@ -144,6 +144,19 @@ struct IdaSession::Impl {
     return -1;
   }
 
+  static int root_callback(realtype t, N_Vector y, N_Vector yp, realtype* g, void* user_data) noexcept {
+    auto& impl = *static_cast<Impl*>(user_data);
+    try {
+      if (!impl.problem.roots(t, impl.data(y), impl.data(yp), g)) return 1;
+      return 0;
+    } catch (const std::exception& error) {
+      impl.remember_failure("zero-crossing functions", t, error.what());
+    } catch (...) {
+      impl.remember_failure("zero-crossing functions", t, "unknown exception");
+    }
+    return -1;
+  }
+
   static int jacobian_callback(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector,
                                SUNMatrix matrix, void* user_data, N_Vector, N_Vector,
                                N_Vector) noexcept {
@@ -227,6 +240,8 @@ void IdaSession::init(double t0, const double* y, const double* yp) {
   impl.last_time = t0;
   impl.check(IDAInit(impl.ida, &Impl::residual_callback, t0, impl.y, impl.yp), "IDAInit");
   impl.initialized = true;
+  if (impl.problem.root_count() > 0)
+    impl.check(IDARootInit(impl.ida, impl.problem.root_count(), &Impl::root_callback), "IDARootInit");
   impl.check(IDASetUserData(impl.ida, &impl), "IDASetUserData");
   impl.check(IDASVtolerances(impl.ida, impl.options.relative_tolerance, impl.absolute_tolerances),
              "IDASVtolerances");
@@ -252,6 +267,41 @@ void IdaSession::reinit(double t0, const double* y, const double* yp) {
 
 void IdaSession::set_stop_time(double stop_time) {
   impl_->check(IDASetStopTime(impl_->ida, stop_time), "IDASetStopTime");
+}
+
+IdaSession::Advance IdaSession::advance(double t_out) {
+  Impl& impl = *impl_;
+  if (!impl.initialized) internal_error("IdaSession::advance before init");
+  impl.ida_message.clear();
+  impl.callback_error.clear();
+  Advance result;
+  double reached = impl.last_time;
+  int flag = IDASolve(impl.ida, t_out, &reached, impl.y, impl.yp, IDA_NORMAL);
+  impl.check(flag, "IDASolve");
+  impl.last_time = reached;
+  result.time = reached;
+  if (flag == IDA_ROOT_RETURN) {
+    result.stop = Stop::Root;
+    result.roots_found.assign(impl.problem.root_count(), 0);
+    impl.check(IDAGetRootInfo(impl.ida, result.roots_found.data()), "IDAGetRootInfo");
+  } else if (flag == IDA_TSTOP_RETURN) {
+    result.stop = Stop::StopTime;
+  }
+  return result;
+}
+
+void IdaSession::restart_consistent(double t, double* y, double* yp, double next_time) {
+  Impl& impl = *impl_;
+  reinit(t, y, yp);
+  // IDACalcIC needs a time ahead to size its first step; the next output or
+  // event is the natural one.
+  // (an output time a rounding error away is no use: IDA rejects a tiny interval).
+  const double scale = std::max(1.0, std::abs(t));
+  double ahead = next_time > t + 1e-9 * scale ? next_time : t + 1e-6 * scale;
+  impl.check(IDACalcIC(impl.ida, IDA_YA_YDP_INIT, ahead), "IDACalcIC");
+  impl.check(IDAGetConsistentIC(impl.ida, impl.y, impl.yp), "IDAGetConsistentIC");
+  std::copy(impl.data(impl.y), impl.data(impl.y) + impl.size, y);
+  std::copy(impl.data(impl.yp), impl.data(impl.yp) + impl.size, yp);
 }
 
 double IdaSession::advance_to(double t_out) {

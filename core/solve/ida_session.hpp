@@ -38,6 +38,19 @@ class IdaSession {
   // of failure and the unknowns with the largest weighted local errors.
   double advance_to(double t_out);
 
+  // As advance_to, but also stops at a root of the problem's zero-crossing
+  // functions or at the stop time; says which.
+  enum class Stop { Output, Root, StopTime };
+  struct Advance {
+    double time = 0;
+    Stop stop = Stop::Output;
+    std::vector<int> roots_found;  // per root function: +1 up, -1 down, 0 (Stop::Root only)
+  };
+  Advance advance(double t_out);
+  // After an event changed y: restart at t from y with the states kept and
+  // the algebraic unknowns and derivatives made consistent (IDACalcIC).
+  void restart_consistent(double t, double* y, double* yp, double next_time);
+
   const double* y() const;   // state at the last time reached
   const double* yp() const;  // its derivative
   double current_time() const;

@@ -37,6 +37,8 @@ ComponentHarness::ComponentHarness(const std::string& type_name)
   model::Equations eq;
   collect_tree(*component_, eq);
   equations_ = eq.list();
+  // A when clause's branches assign the same variables: count the first.
+  for (const auto& w : eq.whens()) when_equations_ += static_cast<int>(w.equations.size());
 }
 
 const model::Parameter& ComponentHarness::parameter(const std::string& name) {

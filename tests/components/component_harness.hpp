@@ -19,6 +19,8 @@ class ComponentHarness {
 
   model::Component& component() { return *component_; }
   const std::vector<model::Equation>& equations() const { return equations_; }
+  // Equations inside when clauses count once per assigned variable (Modelica's balance rule).
+  int when_equation_count() const { return when_equations_; }
   const model::Parameter& parameter(const std::string& name);
 
   // Unknowns and their counterparts in the Modelica balance rule: a model is
@@ -37,6 +39,7 @@ class ComponentHarness {
 
   std::unique_ptr<model::Component> component_;
   std::vector<model::Equation> equations_;
+  int when_equations_ = 0;
   std::map<std::string, double> values_;
 };
 

@@ -17,6 +17,7 @@ const char* const kCorpusCases[] = {
     "unknown_component_type", "unknown_parameter",       "wrong_unit_dimension",
     "yaml_syntax_error",      "missing_ground",          "unknown_experiment_key",
     "undeclared_variable",    "incompatible_connectors", "finite_time_blowup",
+    "relay_chattering",
 };
 
 std::string corpus_file(const std::string& name) {

@@ -16,6 +16,7 @@ struct SimulateArguments {
   std::string start_time, stop_time, interval, tolerance, max_step;
   std::string outputs;
   bool event_rows = false;
+  int max_events = 100;
   bool stats = false;
   bool quiet = false;
 };

@@ -10,6 +10,9 @@ namespace {
 
 std::optional<double> quantity(const std::string& text, const char* unit) {
   if (text.empty()) return std::nullopt;
+  // A bare number is SI already (NETLIST.md 1.1).
+  netlist::Quantity q = netlist::parse_quantity(text);
+  if (q.unit.empty()) return q.number;
   return netlist::quantity_to_si(text, unit);
 }
 
@@ -46,6 +49,8 @@ int simulate_command(const SimulateArguments& a) {
   options.max_step = quantity(a.max_step, "s");
   options.outputs = split_patterns(a.outputs);
   options.progress = !a.quiet;
+  options.event_rows = a.event_rows;
+  options.max_events = a.max_events;
   auto report = [&](const pipeline::SimulationResult* r) {
     if (!a.stats) return;
     const auto& t = model.timings;
@@ -58,8 +63,9 @@ int simulate_command(const SimulateArguments& a) {
                  t.read, t.instantiate, t.flatten, t.simplify, t.analyze, t.compile);
     std::fprintf(stderr, "unknowns = %zu\nstates = %d\n", model.form.slots.size(), model.form.stats.states);
     if (r)
-      std::fprintf(stderr, "steps = %ld\nresidual_evaluations = %ld\njacobian_evaluations = %ld\nrows = %d\n",
-                   r->steps, r->residual_evaluations, r->jacobian_evaluations, r->rows);
+      std::fprintf(stderr, "steps = %ld\nresidual_evaluations = %ld\njacobian_evaluations = %ld\nrows = %d\nevents = %ld\nzero_crossing_functions = %d\n",
+                   r->steps, r->residual_evaluations, r->jacobian_evaluations, r->rows, r->events,
+                   r->zero_crossing_functions);
   };
   try {
     pipeline::SimulationResult result = pipeline::simulate(model, options);

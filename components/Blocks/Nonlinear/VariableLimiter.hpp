@@ -1,0 +1,24 @@
+#pragma once
+// Blocks.Nonlinear.VariableLimiter: limit the range of a signal with
+// variable limits (MSL 4.0).
+//   connectors  u (RealInput), y (RealOutput),
+//               limit1 (RealInput, maximum of u), limit2 (RealInput, minimum of u)
+//   parameters  strict = false   true: limits with noEvent(..)
+//   equations   y = smooth(0, if u > limit1 then limit1
+//                             else if u < limit2 then limit2 else u)
+// As in MSL, limit1 >= limit2 is required. MSL's homotopyType and
+// ySimplified (homotopy-based initialization) are not offered.
+#include "domains/blocks/SISO.hpp"
+
+namespace causeway::components::blocks {
+
+class VariableLimiter : public domains::blocks::SISO {
+ public:
+  VariableLimiter();
+  void equations(model::Equations& eq) const override;
+
+ private:
+  model::Expr limit1, limit2, strict;
+};
+
+}  // namespace causeway::components::blocks

@@ -1,0 +1,28 @@
+#include "components/Blocks/Sources/ExpSine.hpp"
+
+#include <numbers>
+
+#include "core/model/registry.hpp"
+
+namespace causeway::components::blocks {
+
+ExpSine::ExpSine() {
+  amplitude = parameter("amplitude", "", 1.0, "Amplitude of sine wave");
+  f = parameter("f", "Hz", 2.0, "Frequency of sine wave");
+  phase = parameter("phase", "rad", 0.0, "Phase of sine wave");
+  damping = parameter("damping", "1/s", 1.0, "Damping coefficient of sine wave");
+}
+
+void ExpSine::equations(model::Equations& eq) const {
+  using symbolic::Expr;
+  Expr elapsed = Expr::time() - startTime;
+  Expr wave =
+      amplitude * exp(-elapsed * damping) * sin(2.0 * std::numbers::pi * f * elapsed + phase);
+  eq.add(y == offset + if_then_else(less(Expr::time(), startTime), 0.0, wave));
+}
+
+CAUSEWAY_COMPONENT(ExpSine, "Blocks.Sources.ExpSine",
+                   "Generate an exponentially damped sine signal: "
+                   "y = offset + amplitude*exp(-damping*t)*sin(2*pi*f*t + phase)");
+
+}  // namespace causeway::components::blocks

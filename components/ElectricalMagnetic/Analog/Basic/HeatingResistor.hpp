@@ -1,0 +1,31 @@
+#pragma once
+// ElectricalMagnetic.Analog.Basic.HeatingResistor: temperature dependent
+// electrical resistor whose loss power heats its heat port (MSL 4.0, the
+// ConditionalHeatPort with useHeatPort = true).
+//   connectors  p, n (Pin); heatPort (HeatPort_a)
+//   parameters  R_ref [Ohm] = 1        resistance at temperature T_ref
+//               T_ref [K]   = 300.15   reference temperature
+//               alpha [1/K] = 0        temperature coefficient of resistance
+//   variables   v [V], i [A] (OnePort); R [Ohm]; LossPower [W]; T_heatPort [K]
+//   equations   OnePort, and
+//               R = R_ref*(1 + alpha*(T_heatPort - T_ref))
+//               v = R*i
+//               LossPower = v*i
+//               T_heatPort = heatPort.T
+//               heatPort.Q_flow = -LossPower
+#include "domains/electrical/OnePort.hpp"
+#include "domains/thermal/HeatPort.hpp"
+
+namespace causeway::components::electrical {
+
+class HeatingResistor : public domains::electrical::OnePort {
+ public:
+  HeatingResistor();
+  void equations(model::Equations& eq) const override;
+
+ private:
+  domains::thermal::HeatPort_a& heatPort;
+  model::Expr R_ref, T_ref, alpha, R, LossPower, T_heatPort;
+};
+
+}  // namespace causeway::components::electrical

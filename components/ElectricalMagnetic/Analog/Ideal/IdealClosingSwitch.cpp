@@ -1,0 +1,22 @@
+#include "components/ElectricalMagnetic/Analog/Ideal/IdealClosingSwitch.hpp"
+
+#include "core/model/registry.hpp"
+
+namespace causeway::components::electrical {
+
+IdealClosingSwitch::IdealClosingSwitch() : control(connector<domains::blocks::BooleanInput>("control")) {
+  Ron = parameter("Ron", "Ohm", 1e-5, "Closed switch resistance");
+  Goff = parameter("Goff", "S", 1e-5, "Opened switch conductance");
+  s = variable("s", "1", {.start = 0.0, .description = "Auxiliary variable"});
+}
+
+void IdealClosingSwitch::equations(model::Equations& eq) const {
+  OnePort::equations(eq);
+  eq.add(v == s * if_then_else(control.value, Ron, 1.0));
+  eq.add(i == s * if_then_else(control.value, 1.0, Goff));
+}
+
+CAUSEWAY_COMPONENT(IdealClosingSwitch, "ElectricalMagnetic.Analog.Ideal.IdealClosingSwitch",
+                   "Ideal closer: closed while control is true");
+
+}  // namespace causeway::components::electrical

@@ -1,0 +1,26 @@
+#pragma once
+// ElectricalMagnetic.Analog.Ideal.IdealThyristor: ideal thyristor, fired on, off when the current reverses (MSL 4.0).
+//   connectors  p, n (Pin); fire (BooleanInput)
+//   parameters  Ron   [Ohm] = 1e-5   closed thyristor resistance
+//               Goff  [S]   = 1e-5   opened thyristor conductance
+//               Vknee [V]   = 0      forward threshold voltage
+//   variables   v [V], i [A] (OnePort); s (curve parameter, start 0); off (Boolean, start true)
+//   equations   OnePort, and  off = s < 0 or pre(off) and not fire
+//               v = s*(if off then 1 else Ron) + Vknee
+//               i = s*(if off then Goff else 1) + Goff*Vknee
+#include "domains/blocks/BooleanSignal.hpp"
+#include "domains/electrical/OnePort.hpp"
+
+namespace causeway::components::electrical {
+
+class IdealThyristor : public domains::electrical::OnePort {
+ public:
+  IdealThyristor();
+  void equations(model::Equations& eq) const override;
+
+ private:
+  domains::blocks::BooleanInput& fire;
+  model::Expr Ron, Goff, Vknee, s, off;
+};
+
+}  // namespace causeway::components::electrical

@@ -1,0 +1,30 @@
+#pragma once
+// ElectricalMagnetic.Analog.Sources.PulseVoltage: pulse voltage source (MSL 4.0).
+//   connectors  p, n (Pin)
+//   parameters  V         [V] = 1    amplitude of the pulse
+//               width         = 50   width of the pulse in % of period (0 < width < 100)
+//               period    [s] = 1    time for one period
+//               nperiod       = -1   number of periods (< 0 means infinite)
+//               offset    [V] = 0    voltage offset
+//               startTime [s] = 0    time of the first rising edge
+//   variables   v [V], i [A] (OnePort); count (Integer, periods begun); high (Boolean)
+//   equations   OnePort, and
+//               when sample(startTime, period) then count = pre(count) + 1; high = true
+//               elsewhen sample(startTime + width/100*period, period) then high = false
+//               v = offset + (if high and (nperiod < 0 or count <= nperiod) then V else 0)
+// Both edges are sample() instants, so they are time events hit exactly
+// (MSL's Blocks.Sources.Pulse gets the same instants from its integer(...) when).
+#include "domains/electrical/OnePort.hpp"
+
+namespace causeway::components::electrical {
+
+class PulseVoltage : public domains::electrical::OnePort {
+ public:
+  PulseVoltage();
+  void equations(model::Equations& eq) const override;
+
+ private:
+  model::Expr V, width, period, nperiod, offset, startTime, count, high;
+};
+
+}  // namespace causeway::components::electrical

@@ -1,0 +1,26 @@
+#pragma once
+// ElectricalMagnetic.Analog.Sources.SineCurrent: sine current source (MSL 4.0).
+//   connectors  p, n (Pin)
+//   parameters  I         [A]   = 1   amplitude of the sine wave
+//               f         [Hz]  = 1   frequency
+//               phase     [rad] = 0   phase
+//               offset    [A]   = 0   current offset
+//               startTime [s]   = 0   time the wave starts
+//   variables   v [V], i [A] (OnePort)
+//   equations   OnePort, and
+//               i = offset + (if time < startTime then 0
+//                             else I*sin(2*pi*f*(time - startTime) + phase))
+#include "domains/electrical/OnePort.hpp"
+
+namespace causeway::components::electrical {
+
+class SineCurrent : public domains::electrical::OnePort {
+ public:
+  SineCurrent();
+  void equations(model::Equations& eq) const override;
+
+ private:
+  model::Expr I, f, phase, offset, startTime;
+};
+
+}  // namespace causeway::components::electrical

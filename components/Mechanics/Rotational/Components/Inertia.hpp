@@ -1,0 +1,35 @@
+#pragma once
+// Mechanics.Rotational.Components.Inertia: 1D-rotational component with
+// inertia (MSL 4.0).
+//   connectors  flange_a, flange_b (Flange_a, Flange_b)
+//   parameters  J [kg.m2] = 1   moment of inertia
+//   variables   phi [rad], w [rad/s], a [rad/s2]
+//   equations   phi = flange_a.phi;  phi = flange_b.phi;  w = der(phi);  a = der(w);
+//               J*a = flange_a.tau + flange_b.tau
+#include "domains/mechanics/rotational/PartialCompliant.hpp"
+
+namespace causeway::components::rotational {
+
+class Inertia : public domains::rotational::PartialTwoFlanges {
+ public:
+  Inertia() {
+    J = parameter("J", "kg.m2", 1.0, "Moment of inertia");
+    phi = variable("phi", "rad", {.description = "Absolute rotation angle of component"});
+    w = variable("w", "rad/s",
+                 {.description = "Absolute angular velocity of component (= der(phi))"});
+    a = variable("a", "rad/s2",
+                 {.description = "Absolute angular acceleration of component (= der(w))"});
+  }
+  void equations(model::Equations& eq) const override {
+    eq.add(phi == flange_a.phi);
+    eq.add(phi == flange_b.phi);
+    eq.add(w == der(phi));
+    eq.add(a == der(w));
+    eq.add(J * a == flange_a.tau + flange_b.tau);
+  }
+
+ private:
+  model::Expr J, phi, w, a;
+};
+
+}  // namespace causeway::components::rotational

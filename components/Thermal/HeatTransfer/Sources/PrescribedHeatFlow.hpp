@@ -1,0 +1,23 @@
+#pragma once
+// Thermal.HeatTransfer.Sources.PrescribedHeatFlow: prescribed heat flow
+// boundary condition (MSL 4.0).
+//   connectors  port (HeatPort_b), Q_flow (RealInput) [W]
+//   parameters  T_ref [K]   = 293.15   reference temperature
+//               alpha [1/K] = 0        temperature coefficient of heat flow rate
+//   equations   port.Q_flow = -Q_flow*(1 + alpha*(port.T - T_ref))
+#include "core/model/component.hpp"
+#include "domains/thermal/HeatPort.hpp"
+
+namespace causeway::components::thermal {
+
+class PrescribedHeatFlow : public model::Component {
+ public:
+  PrescribedHeatFlow();
+  void equations(model::Equations& eq) const override;
+
+ private:
+  domains::thermal::HeatPort_b& port;
+  model::Expr Q_flow, T_ref, alpha;
+};
+
+}  // namespace causeway::components::thermal

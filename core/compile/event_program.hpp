@@ -1,0 +1,89 @@
+#pragma once
+// The discrete part of a model compiled for the event loop (Modelica 8.6):
+// zero-crossing functions of the relations, time events of sample() and of
+// relations on time alone, and the event iteration — discrete equations and
+// when clauses evaluated until the discrete values no longer change, pre()
+// updated between rounds, reinit applied to states.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/analysis/dae_form.hpp"
+#include "core/compile/input_layout.hpp"
+#include "core/compile/tape.hpp"
+
+namespace causeway::compile {
+
+class EventProgram {
+ public:
+  explicit EventProgram(const analysis::DaeForm& form);
+
+  bool empty() const { return form_.hybrid.empty(); }
+  // Current values of the discrete symbols, in HybridSystem::discrete_symbols order.
+  const std::vector<double>& values() const { return values_; }
+
+  int root_count() const { return static_cast<int>(root_conditions_.size()); }
+  void roots(double t, const double* y, const double* yp, double* g);
+  std::string root_name(int k) const;
+  double next_time_event(double t) const;
+
+  // Discrete values at the start (initial() true): start values, relations
+  // from (y, yp), when clauses with initial() fire.
+  void initialize(double t, double* y, const double* yp);
+  // The event iteration at t; `roots_found` from the root finder or nullptr.
+  void handle_event(double t, double* y, const double* yp, const int* roots_found);
+  // Whether a relation's value now differs from its clear sign at (t, y, yp).
+  bool relations_changed(double t, const double* y, const double* yp);
+  std::string changed_relation() const;
+
+  static constexpr int kMaxIterations = 50;
+
+ private:
+  void run(const Tape& tape, std::vector<double>& memory, double t, const double* y,
+           const double* yp) const;
+  void update_conditions(double t, const double* y, const double* yp, const int* roots_found,
+                         bool discrete_only);
+  bool iterate(double t, double* y, const double* yp);
+  bool sample_instant(std::size_t sample, double t) const;
+  double relation_value(std::size_t condition, double g) const;
+  std::string describe_condition(int condition) const;
+  // g just after t along the current trajectory (y + delta*y'): decides
+  // relations whose g is zero at the event itself.
+  void extrapolated_g(double t, const double* y, const double* yp, std::vector<double>& g);
+  void settle_when_memory(double t, const double* y, const double* yp);
+
+  const analysis::DaeForm& form_;
+  InputLayout layout_;
+  std::vector<double> values_;
+
+  // Offsets of each kind in values_.
+  std::size_t sample_offset_ = 0, variable_offset_ = 0, pre_offset_ = 0;
+
+  Tape g_tape_;  // g_k = lhs - rhs for every condition
+  std::vector<double> g_memory_;
+  std::vector<double> g_;
+  std::vector<bool> continuous_condition_;  // g depends on y, y' or time
+  std::vector<int> root_conditions_;        // conditions located by root finding
+  std::vector<std::pair<std::size_t, double>> time_conditions_;  // condition, the time it changes
+  std::vector<double> sample_start_, sample_period_;
+
+  // One tape for everything evaluated in a round: discrete equations, when
+  // conditions, assignments, reinit values, continuous values pre() needs.
+  Tape round_tape_;
+  std::vector<double> round_memory_;
+  std::size_t equations_at_ = 0;
+  struct BranchOutputs {
+    std::size_t condition = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> assignments;  // value index, output
+    std::vector<std::pair<int, std::size_t>> reinits;              // slot (negative: -slot-1 with sign -1), output
+    std::vector<double> reinit_sign;
+  };
+  std::vector<std::vector<BranchOutputs>> whens_;
+  std::vector<std::vector<bool>> when_memory_;  // each branch condition's value before this event
+  std::vector<std::pair<std::size_t, std::size_t>> continuous_pre_;  // pre index, output
+  std::vector<std::pair<std::size_t, std::size_t>> discrete_pre_;    // pre index, value index
+  std::vector<double> round_outputs_;
+  int last_changed_ = -1;  // condition index, for messages
+};
+
+}  // namespace causeway::compile

@@ -1,0 +1,1 @@
+causeway_library(causeway_events SOURCES partition.cpp DEPENDS causeway_flatten causeway_symbolic)

@@ -1,0 +1,37 @@
+#pragma once
+// Blocks.Interfaces.BooleanInput / BooleanOutput and IntegerInput /
+// IntegerOutput: discrete signal connectors, each its own value (1 = true),
+// constant between events.
+#include "core/model/component.hpp"
+
+namespace causeway::domains::blocks {
+
+class BooleanInput : public model::Connector {
+ public:
+  BooleanInput() { value = signal(model::ConnectorRole::Input, "", model::ValueKind::Boolean); }
+  std::string compatibility_key() const override { return "Blocks.Interfaces.BooleanSignal"; }
+  model::Expr value;
+};
+
+class BooleanOutput : public model::Connector {
+ public:
+  BooleanOutput() { value = signal(model::ConnectorRole::Output, "", model::ValueKind::Boolean); }
+  std::string compatibility_key() const override { return "Blocks.Interfaces.BooleanSignal"; }
+  model::Expr value;
+};
+
+class IntegerInput : public model::Connector {
+ public:
+  IntegerInput() { value = signal(model::ConnectorRole::Input, "", model::ValueKind::Integer); }
+  std::string compatibility_key() const override { return "Blocks.Interfaces.IntegerSignal"; }
+  model::Expr value;
+};
+
+class IntegerOutput : public model::Connector {
+ public:
+  IntegerOutput() { value = signal(model::ConnectorRole::Output, "", model::ValueKind::Integer); }
+  std::string compatibility_key() const override { return "Blocks.Interfaces.IntegerSignal"; }
+  model::Expr value;
+};
+
+}  // namespace causeway::domains::blocks
