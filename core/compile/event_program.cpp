@@ -132,6 +132,7 @@ EventProgram::EventProgram(const analysis::DaeForm& form) : form_(form), layout_
       outputs.push_back(expressions.of(pre.of));
     }
   }
+  for (const auto& e : h.equations) equation_target_.push_back(*value_index.find(e.variable));
   round_tape_ = layout_.builder().build(outputs);
   round_memory_ = round_tape_.fresh_memory();
   layout_.write_parameters(form, round_memory_.data());
@@ -239,48 +240,60 @@ void EventProgram::update_conditions(double t, const double* y, const double* yp
 }
 
 bool EventProgram::iterate(double t, double* y, const double* yp) {
+  // Modelica 8.6: the discrete equations are solved together (here by
+  // repeating them until they settle), then pre() takes the new values and
+  // everything repeats until pre() no longer changes.
   const auto& h = form_.hybrid;
-  for (int round = 0; round < kMaxIterations; ++round) {
+  const auto& out = round_tape_.outputs();
+  auto evaluate = [&] {
     update_conditions(t, y, yp, nullptr, /*discrete_only=*/true);
     run(round_tape_, round_memory_, t, y, yp);
-    const auto& out = round_tape_.outputs();
-    bool changed = false;
-    auto assign = [&](std::size_t index, double value) {
-      if (values_[index] != value) {
-        values_[index] = value;
-        changed = true;
-      }
-    };
-    for (std::size_t e = 0; e < h.equations.size(); ++e) {
-      std::size_t v = 0;
-      for (; v < h.variables.size(); ++v)
-        if (h.variables[v].symbol == h.equations[e].variable) break;
-      assign(variable_offset_ + v, round_memory_[out[equations_at_ + e]]);
-    }
-    for (std::size_t w = 0; w < whens_.size(); ++w) {
-      bool fired = false;
-      for (std::size_t b = 0; b < whens_[w].size(); ++b) {
-        const BranchOutputs& branch = whens_[w][b];
-        bool now = round_memory_[out[branch.condition]] != 0.0;
-        bool rising = now && !when_memory_[w][b];
-        when_memory_[w][b] = now;
-        if (!rising || fired) continue;
-        fired = true;
-        for (const auto& [index, output] : branch.assignments) assign(index, round_memory_[out[output]]);
-        for (std::size_t r = 0; r < branch.reinits.size(); ++r) {
-          auto [slot, output] = branch.reinits[r];
-          y[slot] = branch.reinit_sign[r] * round_memory_[out[output]];
+  };
+  for (int outer = 0; outer < kMaxIterations; ++outer) {
+    bool settled = false;
+    for (int inner = 0; inner < kMaxIterations && !settled; ++inner) {
+      evaluate();
+      bool changed = false;
+      auto assign = [&](std::size_t index, double value) {
+        if (values_[index] != value) {
+          values_[index] = value;
           changed = true;
         }
+      };
+      for (std::size_t e = 0; e < h.equations.size(); ++e)
+        assign(equation_target_[e], round_memory_[out[equations_at_ + e]]);
+      for (std::size_t w = 0; w < whens_.size(); ++w) {
+        bool fired = false;
+        for (std::size_t b = 0; b < whens_[w].size(); ++b) {
+          const BranchOutputs& branch = whens_[w][b];
+          bool now = round_memory_[out[branch.condition]] != 0.0;
+          bool rising = now && !when_memory_[w][b];
+          when_memory_[w][b] = now;
+          if (!rising || fired) continue;
+          fired = true;
+          changed = true;
+          // The body in order, each equation seeing the ones before it
+          // (e = r - w; u = pre(u) + k*e uses the new e).
+          for (const auto& [index, output] : branch.assignments) {
+            evaluate();
+            values_[index] = round_memory_[out[output]];
+          }
+          evaluate();
+          for (std::size_t r = 0; r < branch.reinits.size(); ++r) {
+            auto [slot, output] = branch.reinits[r];
+            y[slot] = branch.reinit_sign[r] * round_memory_[out[output]];
+          }
+        }
       }
+      settled = !changed;
     }
-    // pre(v) follows v between rounds (Modelica's event iteration).
+    if (!settled) return false;
     bool pre_changed = false;
     for (const auto& [pre, of] : discrete_pre_) {
       pre_changed = pre_changed || values_[pre] != values_[of];
       values_[pre] = values_[of];
     }
-    if (!changed && !pre_changed) return true;
+    if (!pre_changed) return true;
   }
   return false;
 }
@@ -300,14 +313,15 @@ void EventProgram::initialize(double t, double* y, const double* yp) {
   for (auto* memory : {&g_memory_, &round_memory_}) (*memory)[layout_.initial_flag()] = 0.0;
   for (const auto& [pre, of] : discrete_pre_) values_[pre] = values_[of];
   update_conditions(t, y, yp, nullptr, false);
-  for (std::size_t s = 0; s < sample_start_.size(); ++s)
-    values_[sample_offset_ + s] = sample_instant(s, t) ? 1.0 : 0.0;
-  // When conditions as they would be without initial(): only initial() fires.
+  // When conditions before the start: initial() false and no sample() yet, so
+  // `when initial()` and `when sample(t0, T)` fire at the start.
   run(round_tape_, round_memory_, t, y, yp);
   const auto& out = round_tape_.outputs();
   for (std::size_t w = 0; w < whens_.size(); ++w)
     for (std::size_t b = 0; b < whens_[w].size(); ++b)
       when_memory_[w][b] = round_memory_[out[whens_[w][b].condition]] != 0.0;
+  for (std::size_t s = 0; s < sample_start_.size(); ++s)
+    values_[sample_offset_ + s] = sample_instant(s, t) ? 1.0 : 0.0;
   for (auto* memory : {&g_memory_, &round_memory_}) (*memory)[layout_.initial_flag()] = 1.0;
   bool settled = iterate(t, y, yp);
   for (auto* memory : {&g_memory_, &round_memory_}) (*memory)[layout_.initial_flag()] = 0.0;

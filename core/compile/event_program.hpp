@@ -72,6 +72,7 @@ class EventProgram {
   Tape round_tape_;
   std::vector<double> round_memory_;
   std::size_t equations_at_ = 0;
+  std::vector<std::size_t> equation_target_;  // value index each discrete equation assigns
   struct BranchOutputs {
     std::size_t condition = 0;
     std::vector<std::pair<std::size_t, std::size_t>> assignments;  // value index, output

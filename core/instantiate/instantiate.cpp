@@ -178,6 +178,8 @@ class Instantiator {
     std::unique_ptr<Component> component;
     if (type.netlist_model) {
       component = instantiate_netlist_model(*type.netlist_model, types, &apply);
+      // Modifiers of inner components ("C1.C") once those exist.
+      apply_modifiers(decl, *component, outer, true);
     } else {
       const auto* entry = model::Registry::global().find(type.registry_name);
       if (entry->is_partial)
@@ -185,6 +187,7 @@ class Instantiator {
                          "(`extends:`) instead of instantiating it", decl.type.where);
       component = model::Registry::global().create(type.registry_name);
       apply(*component);
+      apply_modifiers(decl, *component, outer, true);
     }
     return component;
   }
@@ -266,9 +269,12 @@ class Instantiator {
 
   // `dotted`: apply only modifiers of nested components ("R1.R") when true,
   // only direct ones when false.
+  // `dotted`: the modifiers of inner components ("R1.R"), applied after the
+  // component is built; otherwise the direct ones, applied before.
   void apply_modifiers(const netlist::ComponentDecl& decl, Component& c, const Scope& outer, bool dotted) {
     register_parameters(c);
-    for (const auto& m : decl.modifiers) apply_modifier(m, c, outer);
+    for (const auto& m : decl.modifiers)
+      if ((m.name.value.find('.') != std::string::npos) == dotted) apply_modifier(m, c, outer);
   }
 
   void apply_modifier(const netlist::ModifierSyntax& m, Component& c, const Scope& outer) {

@@ -62,3 +62,23 @@ TEST(StepSource, TheStepIsATimeEventHitExactly) {
 
 }  // namespace
 }  // namespace causeway::e2e
+
+namespace causeway::e2e {
+namespace {
+
+TEST(SampledPI, SettlesLikeTheContinuousLoopWithOneUpdatePerSample) {
+  auto run = simulate("examples/discrete/sampled_pi.yaml", {"--stats"});
+  ASSERT_EQ(run.cli.exit_status, 0) << run.cli.err;
+  EXPECT_NE(run.cli.err.find("events = 999"), std::string::npos) << run.cli.err;
+  // The loop is w = 1 - exp(-t/0.05) up to the sample-and-hold delay.
+  for (double t : {0.05, 0.1, 0.2}) {
+    double expected = 1 - std::exp(-t / 0.05);
+    EXPECT_NEAR(run.table.value_at(t, "w"), expected, 0.02) << "t = " << t;
+  }
+  EXPECT_NEAR(run.table.value_at(1.0, "w"), 1.0, 1e-5);  // integral action: no error left
+  // u is held between samples: constant inside each 1 ms period.
+  EXPECT_NEAR(run.table.value_at(0.5, "e"), 1.0 - run.table.value_at(0.5, "w"), 1e-3);
+}
+
+}  // namespace
+}  // namespace causeway::e2e
