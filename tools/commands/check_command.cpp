@@ -1,6 +1,9 @@
+#include <algorithm>
 #include <cstdio>
 
 #include "core/pipeline/pipeline.hpp"
+#include "core/structure/bipartite_graph.hpp"
+#include "core/symbolic/analysis.hpp"
 #include "core/symbolic/print.hpp"
 #include "tools/commands/commands.hpp"
 
@@ -34,6 +37,26 @@ int check_command(const std::string& file, const std::vector<std::string>& sets,
     for (const auto& r : model.form.residuals)
       std::printf("  0 = %s    [%s]\n", symbolic::to_modelica(r.expr).c_str(),
                   model.form.describe(r.origin).c_str());
+    if (model.form.slots.size() <= 40) {
+      // Residuals against the solver's unknowns (y, or y' of a state).
+      structure::BipartiteGraph graph;
+      graph.num_variables = static_cast<int>(model.form.slots.size());
+      symbolic::SymbolMap<int> column;
+      for (std::size_t k = 0; k < model.form.slots.size(); ++k) {
+        column[model.form.slots[k].symbol] = static_cast<int>(k);
+        if (model.form.slots[k].differential) column[model.form.slots[k].derivative] = static_cast<int>(k);
+      }
+      for (const auto& r : model.form.residuals) {
+        std::vector<int> vars;
+        for (symbolic::SymbolId id : symbolic::symbols_of(r.expr))
+          if (const int* c = column.find(id)) vars.push_back(*c);
+        std::sort(vars.begin(), vars.end());
+        vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
+        graph.add_equation(vars);
+      }
+      std::printf("incidence (residuals x unknowns, columns in the order above):\n%s",
+                  structure::incidence_string(graph).c_str());
+    }
     std::printf("initial conditions:\n");
     for (const auto& c : model.form.initial_conditions)
       std::printf("  0 = %s    [%s]\n", symbolic::to_modelica(c.residual).c_str(), c.description.c_str());
