@@ -302,8 +302,24 @@ void EventProgram::settle_when_memory(double t, const double* y, const double* y
   // sample() is true only at its instant: after the event it is false again,
   // and when clauses remember their conditions as they are now.
   for (std::size_t s = 0; s < sample_start_.size(); ++s) values_[sample_offset_ + s] = 0.0;
-  run(round_tape_, round_memory_, t, y, yp);
+  // What follows from sample() outside when clauses (a trigger y = sample(...))
+  // falls back with it, and pre() agrees, so the next instant is an edge again.
   const auto& out = round_tape_.outputs();
+  for (int round = 0; round < kMaxIterations; ++round) {
+    update_conditions(t, y, yp, nullptr, /*discrete_only=*/true);
+    run(round_tape_, round_memory_, t, y, yp);
+    bool changed = false;
+    for (std::size_t e = 0; e < form_.hybrid.equations.size(); ++e) {
+      double value = round_memory_[out[equations_at_ + e]];
+      if (values_[equation_target_[e]] != value) {
+        values_[equation_target_[e]] = value;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  for (const auto& [pre, of] : discrete_pre_) values_[pre] = values_[of];
+  run(round_tape_, round_memory_, t, y, yp);
   for (std::size_t w = 0; w < whens_.size(); ++w)
     for (std::size_t b = 0; b < whens_[w].size(); ++b)
       when_memory_[w][b] = round_memory_[out[whens_[w][b].condition]] != 0.0;

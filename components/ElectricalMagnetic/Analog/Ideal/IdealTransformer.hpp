@@ -1,0 +1,31 @@
+#pragma once
+// ElectricalMagnetic.Analog.Ideal.IdealTransformer: ideal transformer core
+// with or without magnetization (MSL 4.0), here the form without
+// magnetization (considerMagnetization = false).
+//   connectors  p1, n1 (primary), p2, n2 (secondary) (Pin)
+//   parameters  n = 1   turns ratio primary:secondary voltage
+//   variables   v1 = p1.v - n1.v [V], i1 = p1.i [A],
+//               v2 = p2.v - n2.v [V], i2 = p2.i [A] (TwoPort)
+//   equations   TwoPort (0 = p1.i + n1.i, 0 = p2.i + n2.i), and
+//               v1 = n*v2
+//               i2 = -n*i1
+// No energy is stored: v1*i1 + v2*i2 = 0 at every instant.
+#include "core/model/component.hpp"
+#include "domains/electrical/Pin.hpp"
+
+namespace causeway::components::electrical {
+
+class IdealTransformer : public model::Component {
+ public:
+  IdealTransformer();
+  void equations(model::Equations& eq) const override;
+
+ private:
+  domains::electrical::PositivePin& p1;
+  domains::electrical::NegativePin& n1;
+  domains::electrical::PositivePin& p2;
+  domains::electrical::NegativePin& n2;
+  model::Expr n, v1, i1, v2, i2;
+};
+
+}  // namespace causeway::components::electrical
