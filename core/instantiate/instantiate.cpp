@@ -420,13 +420,8 @@ class Instantiator {
   double override_value(const ParameterOverride& o, const std::string& declared_unit) {
     try {
       // As in the netlist: a parameter declared without a unit takes the unit given.
-      // A bare number is SI already (NETLIST.md 1.1).
       std::string unit = declared_unit;
-      if (netlist::looks_like_quantity(o.value)) {
-        netlist::Quantity q = netlist::parse_quantity(o.value);
-        if (q.unit.empty()) return q.number;
-        if (unit.empty()) unit = q.unit;
-      }
+      if (unit.empty() && netlist::looks_like_quantity(o.value)) unit = netlist::parse_quantity(o.value).unit;
       return netlist::quantity_to_si(o.value, unit);
     } catch (const ModelError& e) {
       throw ModelError("--set " + o.name + "=" + o.value + ": " + e.message());

@@ -338,6 +338,7 @@ Unit parse_unit(std::string_view text, const SourceLocation& where) {
 
 double to_si(double number, std::string_view unit_text, std::string_view expected_unit,
              const SourceLocation& where) {
+  if (trim(unit_text).empty()) return number;  // a bare number is SI (NETLIST.md 1.1)
   Unit expected = parse_unit(expected_unit, where);
   Unit given = parse_unit(unit_text, where);
   if (!(given.dimension == expected.dimension)) {

@@ -74,7 +74,6 @@ BuiltModel build_model(const std::string& file, const std::vector<instantiate::P
   built.timings.simplify = clock.lap();
   built.form = analysis::analyze(built.simplified);
   built.form.hybrid = std::move(hybrid);
-  built.hybrid_copy_for_listing = built.form.hybrid;
   built.timings.analyze = clock.lap();
   built.form.stats.components = built.instance.component_count;
   built.form.stats.raw_equations = flat_equations;

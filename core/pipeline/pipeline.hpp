@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "core/analysis/dae_form.hpp"
-#include "core/events/hybrid_system.hpp"
 #include "core/flatten/flat_system.hpp"
 #include "core/instantiate/instance.hpp"
 #include "core/simplify/aliases.hpp"
@@ -25,7 +24,6 @@ struct BuiltModel {
   // Every variable in declaration order (before simplification), for outputs.
   std::vector<std::pair<std::string, symbolic::SymbolId>> declared;
   flatten::FlatSystem raw;  // kept only when asked (flatten --raw)
-  events::HybridSystem hybrid_copy_for_listing;  // the discrete part, for `flatten`
   simplify::SimplifiedSystem simplified;
   analysis::DaeForm form;
   Timings timings;

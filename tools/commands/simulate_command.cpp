@@ -10,9 +10,6 @@ namespace {
 
 std::optional<double> quantity(const std::string& text, const char* unit) {
   if (text.empty()) return std::nullopt;
-  // A bare number is SI already (NETLIST.md 1.1).
-  netlist::Quantity q = netlist::parse_quantity(text);
-  if (q.unit.empty()) return q.number;
   return netlist::quantity_to_si(text, unit);
 }
 

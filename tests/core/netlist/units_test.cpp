@@ -20,6 +20,7 @@ std::string error_of(const std::function<void()>& action) {
 
 TEST(Units, NetlistExamplesConvertToSI) {
   EXPECT_DOUBLE_EQ(quantity_to_si("10 ms", "s"), 0.01);
+  EXPECT_DOUBLE_EQ(quantity_to_si("4.7e-6", "F"), 4.7e-6);  // a bare number is SI
   EXPECT_DOUBLE_EQ(quantity_to_si("25 kV", "V"), 25e3);
   EXPECT_NEAR(quantity_to_si("0.669 uH/m", "H/m"), 6.69e-7, 1e-21);
   EXPECT_NEAR(quantity_to_si("350 km/h", "m/s"), 97.2222222222, 1e-9);
