@@ -8,6 +8,7 @@
 #include "core/solve/solver_error.hpp"
 #include "core/symbolic/analysis.hpp"
 #include "core/symbolic/differentiate.hpp"
+#include "core/symbolic/interpolation.hpp"
 
 namespace causeway::compile {
 
@@ -140,6 +141,10 @@ EventProgram::EventProgram(const analysis::DaeForm& form) : form_(form), layout_
 
   for (std::size_t v = 0; v < h.variables.size(); ++v)
     values_[variable_offset_ + v] = parameter_value(h.variables[v].start);
+  segment_offset_ = pre_offset_ + h.pre_values.size();
+  tables_ = TableClock(h.table_segments, parameter_value);
+  for (std::size_t k = 0; k < h.table_segments.size(); ++k)
+    values_[segment_offset_ + k] = symbolic::Table1D::kSearch;  // until initialize()
 }
 
 void EventProgram::run(const Tape& tape, std::vector<double>& memory, double t, const double* y,
@@ -173,6 +178,7 @@ double EventProgram::next_time_event(double t) const {
   double margin = 1e-12 * std::max(1.0, std::abs(t));
   for (const auto& [condition, at] : time_conditions_)
     if (at > t + margin) next = std::min(next, at);
+  next = std::min(next, tables_.next_time(t));
   for (std::size_t s = 0; s < sample_start_.size(); ++s) {
     double start = sample_start_[s], period = sample_period_[s];
     double k = std::max(0.0, std::floor((t - start) / period));
@@ -326,6 +332,7 @@ void EventProgram::settle_when_memory(double t, const double* y, const double* y
 }
 
 void EventProgram::initialize(double t, double* y, const double* yp) {
+  tables_.set(t, values_.data() + segment_offset_);
   for (auto* memory : {&g_memory_, &round_memory_}) (*memory)[layout_.initial_flag()] = 0.0;
   for (const auto& [pre, of] : discrete_pre_) values_[pre] = values_[of];
   update_conditions(t, y, yp, nullptr, false);
@@ -351,6 +358,7 @@ void EventProgram::handle_event(double t, double* y, const double* yp, const int
   const auto& out = round_tape_.outputs();
   for (const auto& [pre, output] : continuous_pre_) values_[pre] = round_memory_[out[output]];
   for (const auto& [pre, of] : discrete_pre_) values_[pre] = values_[of];
+  tables_.set(t, values_.data() + segment_offset_);
   update_conditions(t, y, yp, roots_found, false);
   for (std::size_t s = 0; s < sample_start_.size(); ++s)
     values_[sample_offset_ + s] = sample_instant(s, t) ? 1.0 : 0.0;

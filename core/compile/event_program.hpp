@@ -10,6 +10,7 @@
 
 #include "core/analysis/dae_form.hpp"
 #include "core/compile/input_layout.hpp"
+#include "core/compile/table_clock.hpp"
 #include "core/compile/tape.hpp"
 
 namespace causeway::compile {
@@ -66,6 +67,8 @@ class EventProgram {
   std::vector<int> root_conditions_;        // conditions located by root finding
   std::vector<std::pair<std::size_t, double>> time_conditions_;  // condition, the time it changes
   std::vector<double> sample_start_, sample_period_;
+  TableClock tables_;            // the breakpoints of tables over time
+  std::size_t segment_offset_ = 0;  // their held segments in values_
 
   // One tape for everything evaluated in a round: discrete equations, when
   // conditions, assignments, reinit values, continuous values pre() needs.

@@ -1,6 +1,7 @@
 #include "core/compile/tape.hpp"
 
 #include "core/common/error.hpp"
+#include "core/symbolic/interpolation.hpp"
 #include "core/symbolic/numeric.hpp"
 #include "core/symbolic/traversal.hpp"
 
@@ -10,7 +11,14 @@ using symbolic::Expr;
 using symbolic::Op;
 
 void Tape::run(double* m) const {
-  for (const Instruction& i : code_) m[i.result] = symbolic::apply_op(i.op, m[i.a], m[i.b], m[i.c]);
+  for (const Instruction& i : code_) {
+    if (i.op == Op::Table1D || i.op == Op::Table2D) [[unlikely]] {
+      // c: table id * 16 + derivative order(s) (see build)
+      m[i.result] = symbolic::table_node_value(i.op, i.c / 16, static_cast<double>(i.c % 16), m[i.a], m[i.b]);
+      continue;
+    }
+    m[i.result] = symbolic::apply_op(i.op, m[i.a], m[i.b], m[i.c]);
+  }
 }
 
 std::vector<double> Tape::fresh_memory() const {
@@ -49,6 +57,13 @@ Tape TapeBuilder::build(std::span<const Expr> outputs) const {
       }
       case Op::Time: where = time_input_; break;
       case Op::Initial: where = initial_input_; break;
+      case Op::Table1D: case Op::Table2D: {
+        Instruction instruction{n.op(), next++, location[dag.arguments[i][0]], location[dag.arguments[i][1]],
+                                n.symbol_id() * 16 + static_cast<std::uint32_t>(n.value())};
+        tape.code_.push_back(instruction);
+        where = instruction.result;
+        break;
+      }
       default: {
         if (!symbolic::is_numeric(n.op()))
           throw ModelError(std::string(symbolic::function_name(n.op())) +

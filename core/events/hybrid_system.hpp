@@ -70,6 +70,16 @@ struct WhenBlock {
   std::vector<WhenBranch> branches;
 };
 
+// A table over time (CombiTimeTable): the segment its lookups use is a
+// discrete value, held between events and moved on at the table's
+// breakpoints, which are time events computed ahead (Modelica 8.5).
+struct TableSegment {
+  symbolic::SymbolId symbol = 0;
+  int table = 0;                  // symbolic::table_1d id
+  symbolic::Expr argument;        // over time and parameters
+  bool discontinuities_only = false;  // TimeEvents::AtDiscontinuities
+};
+
 struct HybridSystem {
   std::vector<Condition> conditions;
   std::vector<Sample> samples;
@@ -77,10 +87,14 @@ struct HybridSystem {
   std::vector<PreValue> pre_values;
   std::vector<DiscreteEquation> equations;
   std::vector<WhenBlock> whens;
+  std::vector<TableSegment> table_segments;
 
-  bool empty() const { return conditions.empty() && samples.empty() && variables.empty() && whens.empty(); }
+  bool empty() const {
+    return conditions.empty() && samples.empty() && variables.empty() && whens.empty() &&
+           table_segments.empty();
+  }
   // Every symbol whose value the event logic owns: conditions, samples,
-  // discrete variables, pre values — the tapes read them as inputs.
+  // discrete variables, pre values, table segments — the tapes read them as inputs.
   std::vector<symbolic::SymbolId> discrete_symbols() const;
 };
 

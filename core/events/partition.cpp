@@ -5,6 +5,7 @@
 
 #include "core/common/error.hpp"
 #include "core/symbolic/analysis.hpp"
+#include "core/symbolic/interpolation.hpp"
 #include "core/symbolic/print.hpp"
 #include "core/symbolic/symbol_map.hpp"
 #include "core/symbolic/traversal.hpp"
@@ -21,16 +22,24 @@ std::vector<SymbolId> HybridSystem::discrete_symbols() const {
   for (const auto& s : samples) symbols.push_back(s.symbol);
   for (const auto& v : variables) symbols.push_back(v.symbol);
   for (const auto& p : pre_values) symbols.push_back(p.symbol);
+  for (const auto& t : table_segments) symbols.push_back(t.symbol);
   return symbols;
 }
 
 namespace {
 
+// A lookup in a table over time whose breakpoints are to be time events.
+bool is_timed_table(const Expr& n) {
+  return n.op() == Op::Table1D && n.arg(1).is_constant(symbolic::Table1D::kSearch) &&
+         symbolic::table_1d(static_cast<int>(n.symbol_id())).time_events() !=
+             symbolic::TimeEvents::NoTimeEvents;
+}
+
 bool has_hybrid_operators(const Expr& e) {
   bool found = false;
   symbolic::for_each_node(e, [&](const Expr& n) {
     found = symbolic::is_relation(n.op()) || n.op() == Op::Pre || n.op() == Op::Edge ||
-            n.op() == Op::Change || n.op() == Op::Sample;
+            n.op() == Op::Change || n.op() == Op::Sample || is_timed_table(n);
     return !found;
   });
   return found;
@@ -38,7 +47,9 @@ bool has_hybrid_operators(const Expr& e) {
 
 class Rewriter {
  public:
-  explicit Rewriter(HybridSystem& hybrid) : hybrid_(hybrid) {}
+  Rewriter(HybridSystem& hybrid, const std::vector<flatten::FlatParameter>& parameters) : hybrid_(hybrid) {
+    for (const auto& p : parameters) parameters_[p.symbol] = 1;
+  }
 
   // `origin`, `where`: of the equation being rewritten, for the conditions it creates.
   Expr rewrite(const Expr& e, const std::string& origin, const SourceLocation& where) {
@@ -85,11 +96,17 @@ class Rewriter {
       case Op::Sample:
         result = sample(e);
         break;
+      case Op::Table1D:
+        if (is_timed_table(e)) {
+          result = held_segment(e);
+          break;
+        }
+        [[fallthrough]];
       default: {
         if (e.arity() == 0) break;
         Expr args[3];
         for (std::size_t k = 0; k < e.arity(); ++k) args[k] = visit(e.arg(k), inside_no_event);
-        Expr rebuilt = Expr::create(e.op(), std::span<const Expr>(args, e.arity()));
+        Expr rebuilt = e.with_args(std::span<const Expr>(args, e.arity()));
         result = symbolic::is_relation(e.op()) && !inside_no_event ? condition(rebuilt) : rebuilt;
       }
     }
@@ -108,6 +125,28 @@ class Rewriter {
     return Expr::symbol(s);
   }
 
+  // The table's argument must depend on time and parameters only; a lookup
+  // over unknowns keeps searching its segment (no events, as in MSL).
+  Expr held_segment(const Expr& e) {
+    Expr u = e.arg(0);
+    for (SymbolId s : symbolic::symbols_of(u))
+      if (!parameters_.contains(s)) return e;
+    auto key = std::make_pair(e.symbol_id(), u.node());
+    auto it = segments_.find(key);
+    SymbolId s;
+    if (it != segments_.end()) {
+      s = it->second;
+    } else {
+      const auto& table = symbolic::table_1d(static_cast<int>(e.symbol_id()));
+      s = symbolic::new_symbol("segment(" + table.name() + ")");
+      segments_.emplace(key, s);
+      hybrid_.table_segments.push_back({s, static_cast<int>(e.symbol_id()), u,
+                                        table.time_events() == symbolic::TimeEvents::AtDiscontinuities});
+    }
+    return symbolic::table_lookup(static_cast<int>(e.symbol_id()), u, Expr::symbol(s),
+                                  symbolic::table_order(e.value()));
+  }
+
   Expr sample(const Expr& e) {
     auto it = samples_.find(e.node());
     if (it != samples_.end()) return Expr::symbol(it->second);
@@ -121,6 +160,8 @@ class Rewriter {
   std::map<std::pair<const symbolic::Node*, bool>, Expr> memo_;
   std::unordered_map<const symbolic::Node*, SymbolId> conditions_, samples_;
   std::unordered_map<SymbolId, SymbolId> pre_symbols_;
+  std::map<std::pair<SymbolId, const symbolic::Node*>, SymbolId> segments_;
+  symbolic::SymbolMap<char> parameters_;
   const std::string* origin_ = nullptr;
   const SourceLocation* where_ = nullptr;
 };
@@ -129,7 +170,7 @@ class Rewriter {
 
 HybridSystem partition(flatten::FlatSystem& flat) {
   HybridSystem hybrid;
-  Rewriter rewriter(hybrid);
+  Rewriter rewriter(hybrid, flat.parameters);
 
   // Discrete variables: declared so, or assigned in a when clause.
   symbolic::SymbolMap<char> discrete;  // char: vector<bool> has no references

@@ -33,6 +33,8 @@ void collect(model::Component& c, FlatSystem& flat) {
       }
       for (const auto& e : x->initial_equations())
         flat.initial_equations.push_back({e.lhs, e.rhs, path, e.where, e.text});
+      for (const auto& e : eq.initial())
+        flat.initial_equations.push_back({e.lhs, e.rhs, path, e.where.known() ? e.where : x->where(), e.text});
     }
     // Children in declaration order (the stack reverses them).
     for (auto it = x->children().rbegin(); it != x->children().rend(); ++it)

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <functional>
+#include <cctype>
 #include <map>
+#include <set>
 
 #include "core/common/error.hpp"
 #include "core/instantiate/scope.hpp"
@@ -54,6 +56,12 @@ class Instantiator {
                    const std::function<void(Component&)>* apply_parameter_modifiers) {
     Scope self(target, parameters_);
     for (const auto& p : decl.parameters) {
+      if (p.value.kind == ValueSyntax::Kind::List) {  // a vector or matrix parameter
+        auto& array = target.add_array(p.name.value, p.unit, p.description);
+        assign_array(array, p.value, self);
+        array.where = p.name.where;
+        continue;
+      }
       auto& parameter = target.add_parameter(p.name.value, p.unit, Expr(0.0), p.description);
       parameter.where = p.name.where;
       if (p.type && p.type->value == "Integer") parameter.is_integer = true;
@@ -61,6 +69,7 @@ class Instantiator {
       parameters_.add(parameter);
     }
     for (const auto& p : decl.parameters) {
+      if (p.value.kind == ValueSyntax::Kind::List) continue;
       model::Parameter& parameter = *target.find_parameter(p.name.value);
       if (top_level && bind_override(parameter, p.name.value)) continue;
       if (p.value.kind == ValueSyntax::Kind::Null) {
@@ -74,7 +83,9 @@ class Instantiator {
       parameter.binding = value_in_scope(p.value, unit, self);
     }
     if (apply_parameter_modifiers) (*apply_parameter_modifiers)(target);
+    if (apply_parameter_modifiers && !top_level) configure(target);
     for (const auto& p : decl.parameters) {
+      if (p.value.kind == ValueSyntax::Kind::List) continue;
       const model::Parameter& parameter = *target.find_parameter(p.name.value);
       if (parameter.binding.is_constant() && std::isnan(parameter.binding.value()))
         throw ModelError("parameter '" + p.name.value + "' has no value; give one in the netlist" +
@@ -187,6 +198,7 @@ class Instantiator {
                          "(`extends:`) instead of instantiating it", decl.type.where);
       component = model::Registry::global().create(type.registry_name);
       apply(*component);
+      configure(*component);
       apply_modifiers(decl, *component, outer, true);
     }
     return component;
@@ -254,6 +266,94 @@ class Instantiator {
     }
   }
 
+  // A component's declarations that depend on its parameters (configure()),
+  // once: a type built through `extends` reaches here more than once.
+  void configure(Component& c) {
+    if (!configured_.insert(&c).second) return;
+    register_parameters(c);
+    try {
+      c.configure([this, &c](const Expr& e) { return parameters_.evaluate(e, c.where()); });
+    } catch (const ModelError& error) {
+      throw error.in_component(c.path());
+    }
+    register_parameters(c);
+  }
+
+  // A list (vector), a list of lists (matrix), a scalar (a vector of one) or
+  // the name of another array parameter in scope.
+  void assign_array(model::ArrayParameter& a, const ValueSyntax& value, const Scope& scope) {
+    const std::string what = a.matrix ? "a matrix (a list of rows: [[0, 0], [1, 2]])" : "a vector (a list: [1, 2, 3])";
+    if (value.kind == ValueSyntax::Kind::List) {
+      bool rows = !value.items.empty() && value.items[0].kind == ValueSyntax::Kind::List;
+      if (!rows) {
+        if (a.matrix && !value.items.empty())
+          throw ModelError("'" + a.name + "' is " + what, value.where, scope.component().path());
+        std::vector<Expr> elements;
+        for (const auto& item : value.items) elements.push_back(element_value(item, a, scope));
+        if (a.matrix) a.assign_matrix(0, a.columns, {});
+        else a.assign_vector(std::move(elements));
+        return;
+      }
+      // A declared vector (columns 1) takes no rows; a netlist parameter not
+      // yet given a shape becomes a matrix.
+      if (!a.matrix && a.columns == 1)
+        throw ModelError("'" + a.name + "' is " + what, value.where, scope.component().path());
+      std::size_t columns = value.items[0].items.size();
+      std::vector<Expr> elements;
+      for (std::size_t r = 0; r < value.items.size(); ++r) {
+        const ValueSyntax& row = value.items[r];
+        if (row.kind != ValueSyntax::Kind::List || row.items.size() != columns)
+          throw ModelError("row " + std::to_string(r + 1) + " of '" + a.name + "' has " +
+                               (row.kind == ValueSyntax::Kind::List ? std::to_string(row.items.size()) : std::string("no")) +
+                               " columns, row 1 has " + std::to_string(columns),
+                           row.where, scope.component().path());
+        for (const auto& item : row.items) elements.push_back(element_value(item, a, scope));
+      }
+      a.assign_matrix(value.items.size(), columns, std::move(elements));
+      return;
+    }
+    if (value.kind == ValueSyntax::Kind::String && !netlist::looks_like_quantity(value.text)) {
+      netlist::ExprNodePtr node = netlist::parse_expression(value.text, value.where);
+      if (model::ArrayParameter* other = scope.array_at(*node)) {
+        if (other->matrix) a.assign_matrix(other->rows, other->columns, other->elements);
+        else a.assign_vector(other->elements);
+        return;
+      }
+    }
+    if (value.kind == ValueSyntax::Kind::Number || value.kind == ValueSyntax::Kind::String) {
+      if (a.matrix) throw ModelError("'" + a.name + "' is " + what, value.where, scope.component().path());
+      a.assign_vector({element_value(value, a, scope)});
+      return;
+    }
+    throw ModelError("'" + a.name + "' is " + what, value.where, scope.component().path());
+  }
+
+  Expr element_value(const ValueSyntax& item, const model::ArrayParameter& a, const Scope& scope) {
+    if (item.kind == ValueSyntax::Kind::List)
+      throw ModelError("'" + a.name + "': a list inside a " + (a.matrix ? "row" : "vector") + " here",
+                       item.where, scope.component().path());
+    return value_in_scope(item, a.unit, scope);
+  }
+
+  // An enumeration literal ("SteadyState", or dotted
+  // "Modelica.Blocks.Types.Init.SteadyState") as its 1-based index.
+  std::optional<double> enumeration_value(const model::Parameter& p, const std::string& text,
+                                          const SourceLocation& where, const std::string& path) {
+    if (p.literals.empty()) return std::nullopt;
+    std::string literal = text.substr(text.rfind('.') == std::string::npos ? 0 : text.rfind('.') + 1);
+    for (std::size_t k = 0; k < p.literals.size(); ++k)
+      if (p.literals[k] == literal) return static_cast<double>(k + 1);
+    bool identifier = !literal.empty() && (std::isalpha(static_cast<unsigned char>(literal[0])) || literal[0] == '_');
+    if (!identifier) return std::nullopt;  // a number or an expression
+    std::string valid;
+    for (const auto& l : p.literals) valid += (valid.empty() ? "" : ", ") + l;
+    if (p.owner && p.owner->find_parameter(literal)) return std::nullopt;
+    auto close = closest_names(literal, p.literals);
+    throw ModelError("'" + text + "' is not a value of '" + p.name + "'" +
+                         (close.empty() ? "" : " (did you mean " + close[0] + "?)") + "; valid: " + valid,
+                     where, path);
+  }
+
   // Library components declare parameters in their constructors: make them
   // known for numeric evaluation (once per component).
   void register_parameters(Component& c) {
@@ -287,8 +387,23 @@ class Instantiator {
       key = key.substr(dot + 1);
     }
     if (auto* p = target->find_parameter(key)) {
-      p->binding = value_in_scope(m.value, p->unit, outer);
+      std::optional<double> literal;
+      if (m.value.kind == ValueSyntax::Kind::String)
+        literal = enumeration_value(*p, m.value.text, m.value.where, c.path());
+      p->binding = literal ? Expr(*literal) : value_in_scope(m.value, p->unit, outer);
       p->where = m.name.where;
+      return;
+    }
+    if (auto* a = target->find_array(key)) {
+      assign_array(*a, m.value, outer);
+      a->where = m.name.where;
+      return;
+    }
+    if (auto* s = target->find_string(key)) {
+      if (m.value.kind != ValueSyntax::Kind::String && m.value.kind != ValueSyntax::Kind::Number)
+        throw ModelError("'" + key + "' is a String: give a text", m.value.where, c.path());
+      s->value = m.value.text;
+      s->where = m.value.where;
       return;
     }
     if (auto* v = target->find_variable(key)) {
@@ -440,6 +555,7 @@ class Instantiator {
       }
       std::string key = dot == std::string::npos ? o.name : o.name.substr(dot + 1);
       model::Parameter* p = owner->find_parameter(key);
+      if (!p && apply_structural_override(*owner, key, o)) continue;
       if (!p) {
         std::vector<std::string> names;
         for (const auto& q : owner->parameters()) names.push_back(q->name);
@@ -450,8 +566,21 @@ class Instantiator {
                          (owner == &root ? " at the top level" : " in '" + owner->path() + "'") +
                          (hint.empty() ? "" : "; did you mean " + hint + "?"));
       }
-      p->binding = Expr(override_value(o, p->unit));
+      std::optional<double> literal = enumeration_value(*p, o.value, {}, owner->path());
+      p->binding = Expr(literal ? *literal : override_value(o, p->unit));
     }
+  }
+
+  // String and array parameters shape the model (sizes, tables read from
+  // files) when it is built, before --set applies: say so instead of
+  // ignoring the value.
+  bool apply_structural_override(Component& owner, const std::string& key, const ParameterOverride& o) {
+    const char* kind = owner.find_string(key) ? "String" : nullptr;
+    if (const model::ArrayParameter* a = owner.find_array(key)) kind = a->matrix ? "matrix" : "vector";
+    if (!kind) return false;
+    throw ModelError("--set " + o.name + ": '" + key + "' is a " + kind + " parameter, which shapes '" +
+                     owner.path() + "' when the model is built; change it in the netlist (its "
+                     "elements may use top-level parameters, which --set changes)");
   }
 
   Experiment experiment(const ModelDecl& top, Component& root) {
@@ -481,6 +610,7 @@ class Instantiator {
   std::vector<bool> used_;
   ParameterTable parameters_;
   std::map<std::pair<const ValueSyntax*, std::string>, netlist::ExprNodePtr> parsed_;
+  std::set<const Component*> configured_;
 };
 
 }  // namespace

@@ -36,6 +36,50 @@ double ParameterTable::value(const model::Parameter& p) const {
   return Evaluator{*this}(p);
 }
 
+double ParameterTable::evaluate(const Expr& e, const SourceLocation& where) const {
+  return symbolic::evaluate(e, [&](symbolic::SymbolId s) {
+    model::Parameter* p = find(s);
+    if (!p)
+      throw ModelError("'" + symbolic::symbol_name(s) + "' is not a parameter; it must be known "
+                       "before the simulation", where);
+    return value(*p);
+  });
+}
+
+std::optional<Expr> Scope::array_element(model::Component& c, const netlist::NamePart& part) const {
+  model::ArrayParameter* a = c.find_array(part.identifier);
+  if (!a || part.subscripts.empty()) return std::nullopt;
+  std::vector<long> index;
+  for (const auto& s : part.subscripts)
+    index.push_back(netlist::evaluate_integer(*s, [&](const netlist::ExprNode& n) { return numeric(n); }));
+  auto out_of_range = [&](long i, std::size_t n) {
+    return ModelError("index " + std::to_string(i) + " of '" + part.identifier + "' is out of range 1.." +
+                          std::to_string(n), part.where, component_.path());
+  };
+  if (index.size() == 1 && !a->matrix) {
+    if (index[0] < 1 || static_cast<std::size_t>(index[0]) > a->size()) throw out_of_range(index[0], a->size());
+    return (*a)[static_cast<std::size_t>(index[0] - 1)];
+  }
+  if (index.size() == 2 && a->matrix) {
+    if (index[0] < 1 || static_cast<std::size_t>(index[0]) > a->rows) throw out_of_range(index[0], a->rows);
+    if (index[1] < 1 || static_cast<std::size_t>(index[1]) > a->columns) throw out_of_range(index[1], a->columns);
+    return a->at(static_cast<std::size_t>(index[0] - 1), static_cast<std::size_t>(index[1] - 1));
+  }
+  throw ModelError("'" + part.identifier + "' is a " + (a->matrix ? "matrix: write " + part.identifier + "[i, j]"
+                                                                  : "vector: write " + part.identifier + "[i]"),
+                   part.where, component_.path());
+}
+
+model::ArrayParameter* Scope::array_at(const netlist::ExprNode& name) const {
+  if (name.kind != netlist::ExprNode::Kind::Name || !name.name.back().subscripts.empty()) return nullptr;
+  model::Component* current = &component_;
+  for (std::size_t k = 0; k + 1 < name.name.size(); ++k) {
+    current = current->find_child(part_name(name.name[k]));
+    if (!current) return nullptr;
+  }
+  return current->find_array(name.name.back().identifier);
+}
+
 std::string Scope::part_name(const netlist::NamePart& part) const {
   if (part.subscripts.empty()) return part.identifier;
   std::string out = part.identifier + "[";
@@ -55,8 +99,9 @@ Scope::Target Scope::walk(const netlist::ExprNode& name) const {
     std::string key = part_name(part);
     bool last = k + 1 == name.name.size();
     if (last) {
-      if (auto* p = current->find_parameter(key)) return {nullptr, p, nullptr};
-      if (auto* v = current->find_variable(key)) return {nullptr, nullptr, v};
+      if (auto* p = current->find_parameter(key)) return {nullptr, p, nullptr, {}};
+      if (auto* v = current->find_variable(key)) return {nullptr, nullptr, v, {}};
+      if (auto element = array_element(*current, part)) return {nullptr, nullptr, nullptr, element};
     }
     if (auto* child = current->find_child(key)) {
       current = child;
@@ -84,6 +129,7 @@ Expr Scope::symbolic(const netlist::ExprNode& name) const {
   Target t = walk(name);
   if (t.parameter) return t.parameter->expr();
   if (t.variable) return t.variable->expr();
+  if (t.element) return *t.element;
   // A signal connector is its own value.
   if (t.component->is_connector() && t.component->variables().size() == 1 &&
       t.component->variables()[0]->name.empty())
@@ -102,6 +148,7 @@ double Scope::numeric(const netlist::ExprNode& name) const {
   }
   Target t = walk(name);
   if (t.parameter) return parameters_.value(*t.parameter);
+  if (t.element) return parameters_.evaluate(*t.element, name.where);
   throw ModelError("'" + netlist::to_string(name) + "' is not a parameter: only parameters may "
                    "be used here (counts, ranges, subscripts, parameter values)",
                    name.where, component_.path());
@@ -111,7 +158,7 @@ model::Component& Scope::component_at(const netlist::ExprNode& name) const {
   Target t = walk(name);
   if (!t.component)
     throw ModelError("'" + netlist::to_string(name) + "' is a " +
-                         (t.parameter ? "parameter" : "variable") + ", not a connector",
+                         (t.variable ? "variable" : "parameter") + ", not a connector",
                      name.where, component_.path());
   return *t.component;
 }

@@ -2,6 +2,7 @@
 // Resolving names written in a netlist ("R1.p.v", "cell[i+1].n", "R0") in the
 // scope of one component, with the loop variables of a `for` in force.
 #include <map>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
@@ -19,6 +20,8 @@ class ParameterTable {
   model::Parameter* find(symbolic::SymbolId s) const;
   // The binding evaluated through other parameters' bindings.
   double value(const model::Parameter& p) const;
+  // An expression over parameters, evaluated the same way.
+  double evaluate(const symbolic::Expr& e, const SourceLocation& where = {}) const;
 
  private:
   std::unordered_map<symbolic::SymbolId, model::Parameter*> by_symbol_;
@@ -37,6 +40,8 @@ class Scope {
   double numeric(const netlist::ExprNode& name) const;
   // A connector or component path.
   model::Component& component_at(const netlist::ExprNode& name) const;
+  // The array parameter a name denotes (no subscripts), nullptr when it is none.
+  model::ArrayParameter* array_at(const netlist::ExprNode& name) const;
   Scope with_loop_variable(const std::string& name, long value) const;
 
  private:
@@ -44,7 +49,9 @@ class Scope {
     model::Component* component = nullptr;
     model::Parameter* parameter = nullptr;
     model::Variable* variable = nullptr;
+    std::optional<symbolic::Expr> element;  // of an array parameter: a[2], table[1,2]
   };
+  std::optional<symbolic::Expr> array_element(model::Component& c, const netlist::NamePart& part) const;
   Target walk(const netlist::ExprNode& name) const;
   std::string part_name(const netlist::NamePart& part) const;
 

@@ -23,6 +23,23 @@ Parameter* Component::find_parameter(const std::string& name) {
   return nullptr;
 }
 
+ArrayParameter* Component::find_array(const std::string& name) {
+  for (auto& a : arrays_)
+    if (a->name == name) return a.get();
+  return nullptr;
+}
+
+StringParameter* Component::find_string(const std::string& name) {
+  for (auto& s : strings_)
+    if (s->name == name) return s.get();
+  return nullptr;
+}
+
+bool Component::declares(const std::string& name) {
+  return find_parameter(name) || find_variable(name) || find_child(name) || find_array(name) ||
+         find_string(name);
+}
+
 Variable* Component::find_variable(const std::string& name) {
   for (auto& v : variables_)
     if (v->name == name) return v.get();
@@ -35,7 +52,7 @@ Component* Component::find_child(const std::string& name) {
 }
 
 void Component::expose_connector(const std::string& name, Component& inner) {
-  if (find_parameter(name) || find_variable(name) || find_child(name))
+  if (declares(name))
     throw ModelError("'" + name + "' is declared twice", {}, path());
   exposed_.emplace_back(name, &inner);
   child_index_.emplace(name, &inner);
@@ -44,6 +61,8 @@ void Component::expose_connector(const std::string& name, Component& inner) {
 std::vector<std::string> Component::member_names() const {
   std::vector<std::string> names;
   for (const auto& p : parameters_) names.push_back(p->name);
+  for (const auto& a : arrays_) names.push_back(a->name);
+  for (const auto& s : strings_) names.push_back(s->name);
   for (const auto& v : variables_)
     if (!v->name.empty()) names.push_back(v->name);
   for (const auto& c : children_) names.push_back(c->name_);
@@ -53,7 +72,7 @@ std::vector<std::string> Component::member_names() const {
 
 Parameter& Component::add_parameter(const std::string& name, const std::string& unit,
                                     Expr binding, const std::string& description) {
-  if (find_parameter(name) || find_variable(name) || find_child(name))
+  if (declares(name))
     throw ModelError("'" + name + "' is declared twice", {}, path());
   auto p = std::make_unique<Parameter>();
   p->name = name;
@@ -66,9 +85,28 @@ Parameter& Component::add_parameter(const std::string& name, const std::string& 
   return *parameters_.back();
 }
 
+ArrayParameter& Component::add_array(const std::string& name, const std::string& unit,
+                                     const std::string& description) {
+  if (declares(name)) throw ModelError("'" + name + "' is declared twice", {}, path());
+  auto a = std::make_unique<ArrayParameter>();
+  a->name = name;
+  a->unit = unit;
+  a->description = description;
+  a->owner = this;
+  arrays_.push_back(std::move(a));
+  return *arrays_.back();
+}
+
+StringParameter& Component::add_string(const std::string& name, std::string value,
+                                       const std::string& description) {
+  if (declares(name)) throw ModelError("'" + name + "' is declared twice", {}, path());
+  strings_.push_back(std::make_unique<StringParameter>(StringParameter{name, std::move(value), description, {}}));
+  return *strings_.back();
+}
+
 Variable& Component::add_variable(const std::string& name, const std::string& unit,
                                   const VariableOptions& options) {
-  if ((!name.empty() && (find_parameter(name) || find_variable(name) || find_child(name))))
+  if (!name.empty() && declares(name))
     throw ModelError("'" + name + "' is declared twice", {}, path());
   auto v = std::make_unique<Variable>();
   v->name = name;
@@ -85,7 +123,7 @@ Variable& Component::add_variable(const std::string& name, const std::string& un
 }
 
 Component& Component::add_child(const std::string& name, std::unique_ptr<Component> child) {
-  if (find_parameter(name) || find_variable(name) || find_child(name))
+  if (declares(name))
     throw ModelError("'" + name + "' is declared twice", {}, path());
   child->name_ = name;
   child->parent_ = this;
@@ -130,6 +168,47 @@ Expr Component::boolean_parameter(const std::string& name, bool default_value,
   Parameter& p = add_parameter(name, "", Expr(default_value ? 1.0 : 0.0), description);
   p.is_boolean = true;
   return p.expr();
+}
+
+Expr Component::enumeration_parameter(const std::string& name, std::vector<std::string> literals,
+                                      const std::string& default_literal,
+                                      const std::string& description) {
+  std::size_t index = 0;
+  while (index < literals.size() && literals[index] != default_literal) ++index;
+  if (index == literals.size()) internal_error("enumeration default '" + default_literal + "' is not a literal");
+  std::string text = description + " (";
+  for (std::size_t k = 0; k < literals.size(); ++k) text += (k ? ", " : "") + literals[k];
+  Parameter& p = add_parameter(name, "", Expr(static_cast<double>(index + 1)), text + ")");
+  p.is_integer = true;
+  p.literals = std::move(literals);
+  return p.expr();
+}
+
+const ArrayParameter& Component::vector_parameter(const std::string& name, const std::string& unit,
+                                                  std::vector<double> default_values,
+                                                  const std::string& description) {
+  ArrayParameter& a = add_array(name, unit, description);
+  a.assign_vector(std::vector<Expr>(default_values.begin(), default_values.end()));
+  return a;
+}
+
+const ArrayParameter& Component::matrix_parameter(const std::string& name, const std::string& unit,
+                                                  std::vector<std::vector<double>> default_rows,
+                                                  const std::string& description) {
+  ArrayParameter& a = add_array(name, unit, description);
+  std::size_t columns = default_rows.empty() ? 0 : default_rows[0].size();
+  std::vector<Expr> elements;
+  for (const auto& row : default_rows) {
+    if (row.size() != columns) internal_error("matrix_parameter: ragged default");
+    elements.insert(elements.end(), row.begin(), row.end());
+  }
+  a.assign_matrix(default_rows.size(), columns, std::move(elements));
+  return a;
+}
+
+const StringParameter& Component::string_parameter(const std::string& name, std::string default_value,
+                                                   const std::string& description) {
+  return add_string(name, std::move(default_value), description);
 }
 
 Expr Component::variable(const std::string& name, const std::string& unit,

@@ -16,6 +16,7 @@
 //
 // Netlists extend any component at run time (extra parameters, variables,
 // equations, sub-components): a user-defined model is a Component too.
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -30,6 +31,10 @@ namespace causeway::model {
 using symbolic::Expr;
 
 class Component;
+
+// Numbers of parameter expressions while a model is being built (sizes,
+// tables, structural choices), for Component::configure.
+using ParameterEvaluator = std::function<double(const Expr&)>;
 
 // A connect statement made in a component's scope: two or more connectors.
 struct Connection {
@@ -48,6 +53,11 @@ class Component {
   // Overrides call their base's equations() first, as Modelica's extends does.
   virtual void equations(Equations& eq) const {}
   virtual bool is_connector() const { return false; }
+  // Called once the netlist's modifiers of this component are applied and
+  // before anything connects to it: declarations whose number depends on
+  // parameters (inputs u[1..nin], states of a transfer function, a table
+  // read from its file) are made here. `value` gives parameters' numbers.
+  virtual void configure(const ParameterEvaluator& value) {}
 
   // Identity in the instance tree.
   const std::string& name() const { return name_; }
@@ -65,8 +75,14 @@ class Component {
   Variable* find_variable(const std::string& name);
   Component* find_child(const std::string& name);
   const std::vector<std::unique_ptr<Parameter>>& parameters() const { return parameters_; }
+  ArrayParameter* find_array(const std::string& name);
+  StringParameter* find_string(const std::string& name);
+  const std::vector<std::unique_ptr<ArrayParameter>>& arrays() const { return arrays_; }
+  const std::vector<std::unique_ptr<StringParameter>>& strings() const { return strings_; }
   const std::vector<std::unique_ptr<Variable>>& variables() const { return variables_; }
   const std::vector<std::unique_ptr<Component>>& children() const { return children_; }
+  // Whether `name` is taken by a parameter, variable, child or array here.
+  bool declares(const std::string& name);
   // Names valid as modifier keys (parameters and variables), for error hints.
   std::vector<std::string> member_names() const;
 
@@ -75,6 +91,9 @@ class Component {
                            const std::string& description);
   Variable& add_variable(const std::string& name, const std::string& unit,
                          const VariableOptions& options = {});
+  ArrayParameter& add_array(const std::string& name, const std::string& unit,
+                            const std::string& description);
+  StringParameter& add_string(const std::string& name, std::string value, const std::string& description);
   Component& add_child(const std::string& name, std::unique_ptr<Component> child);
   // A sub-model showing an inner connector outside under another name
   // (`connectors: {p: R1.p}`): find_child(name) then gives the inner one.
@@ -101,6 +120,18 @@ class Component {
                          const std::string& description);
   Expr boolean_parameter(const std::string& name, bool default_value,
                          const std::string& description);
+  // An enumeration: `literals` in Modelica order, `default_literal` among them.
+  Expr enumeration_parameter(const std::string& name, std::vector<std::string> literals,
+                             const std::string& default_literal, const std::string& description);
+  // Vectors and matrices (ArrayParameter); the netlist may resize them.
+  const ArrayParameter& vector_parameter(const std::string& name, const std::string& unit,
+                                         std::vector<double> default_values,
+                                         const std::string& description);
+  const ArrayParameter& matrix_parameter(const std::string& name, const std::string& unit,
+                                         std::vector<std::vector<double>> default_rows,
+                                         const std::string& description);
+  const StringParameter& string_parameter(const std::string& name, std::string default_value,
+                                          const std::string& description);
   Expr variable(const std::string& name, const std::string& unit,
                 const VariableOptions& options = {});
   // Discrete-time variables: constant between events (Modelica Boolean,
@@ -133,6 +164,8 @@ class Component {
   SourceLocation where_;
   Component* parent_ = nullptr;
   std::vector<std::unique_ptr<Parameter>> parameters_;
+  std::vector<std::unique_ptr<ArrayParameter>> arrays_;
+  std::vector<std::unique_ptr<StringParameter>> strings_;
   std::vector<std::unique_ptr<Variable>> variables_;
   std::vector<std::unique_ptr<Component>> children_;
   std::vector<Equation> extra_equations_;

@@ -42,12 +42,16 @@ class Equations {
  public:
   void add(Equation equation) { list_.push_back(std::move(equation)); }
   void add_when(WhenClause clause) { whens_.push_back(std::move(clause)); }
+  // An initial equation (Modelica's `initial equation`, e.g. of initType).
+  void add_initial(Equation equation) { initial_.push_back(std::move(equation)); }
   std::vector<Equation>& list() { return list_; }
   std::vector<WhenClause>& whens() { return whens_; }
+  std::vector<Equation>& initial() { return initial_; }
 
  private:
   std::vector<Equation> list_;
   std::vector<WhenClause> whens_;
+  std::vector<Equation> initial_;
 };
 
 }  // namespace causeway::model

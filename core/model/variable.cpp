@@ -25,4 +25,19 @@ const char* to_string(StateSelect s) {
   return "default";
 }
 
+void ArrayParameter::assign_vector(std::vector<symbolic::Expr> values) {
+  matrix = false;
+  rows = values.size();
+  columns = 1;
+  elements = std::move(values);
+}
+
+void ArrayParameter::assign_matrix(std::size_t row_count, std::size_t column_count,
+                                   std::vector<symbolic::Expr> values) {
+  matrix = true;
+  rows = row_count;
+  columns = column_count;
+  elements = std::move(values);
+}
+
 }  // namespace causeway::model

@@ -3,6 +3,7 @@
 // variables (unknowns of the DAE), with the attributes Modelica gives them.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/common/source_location.hpp"
 #include "core/symbolic/expr.hpp"
@@ -30,11 +31,44 @@ struct Parameter {
   symbolic::Expr binding;  // default value or the modifier's expression over parameters
   bool is_integer = false;
   bool is_boolean = false;
+  // An enumeration (Modelica.Blocks.Types.Smoothness, Init, ...): its
+  // literals in order; the value is the 1-based index of one.
+  std::vector<std::string> literals;
   std::optional<double> min, max;
   SourceLocation where;  // of the modifier, when one was given
   Component* owner = nullptr;
 
   symbolic::Expr expr() const { return symbolic::Expr::symbol(symbol); }
+};
+
+// A vector or matrix parameter (NETLIST.md 1.1: `a: [1, 2, 1]`,
+// `table: [[0, 0], [10, 2.5]]`). Its size is structural: fixed when the
+// model is built, like Modelica's array sizes. Elements are expressions over
+// parameters, row-major.
+struct ArrayParameter {
+  std::string name;
+  std::string unit;
+  std::string description;
+  bool matrix = false;
+  std::size_t rows = 0, columns = 0;  // a vector has rows elements and columns = 1
+  std::vector<symbolic::Expr> elements;
+  SourceLocation where;  // of the modifier, when one was given
+  Component* owner = nullptr;
+
+  std::size_t size() const { return elements.size(); }
+  // 0-based, as C++ code indexes; netlists write a[1] for the first.
+  const symbolic::Expr& operator[](std::size_t k) const { return elements[k]; }
+  const symbolic::Expr& at(std::size_t row, std::size_t column) const { return elements[row * columns + column]; }
+  void assign_vector(std::vector<symbolic::Expr> values);
+  void assign_matrix(std::size_t rows, std::size_t columns, std::vector<symbolic::Expr> values);
+};
+
+// A String parameter (fileName, tableName).
+struct StringParameter {
+  std::string name;
+  std::string value;
+  std::string description;
+  SourceLocation where;  // of the modifier, when one was given
 };
 
 struct Variable {

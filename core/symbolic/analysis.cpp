@@ -4,6 +4,7 @@
 #include <unordered_set>
 
 #include "core/common/error.hpp"
+#include "core/symbolic/interpolation.hpp"
 #include "core/symbolic/numeric.hpp"
 #include "core/symbolic/traversal.hpp"
 
@@ -50,7 +51,7 @@ Expr rewrite(const Expr& e, const std::function<std::optional<Expr>(const Expr&)
         args[k] = done[dag.arguments[i][k]];
         changed = changed || !args[k].same(n.arg(k));
       }
-      if (changed) rebuilt = Expr::create(n.op(), std::span<const Expr>(args, n.arity()));
+      if (changed) rebuilt = n.with_args(std::span<const Expr>(args, n.arity()));
     }
     if (auto replaced = rule(rebuilt)) rebuilt = *replaced;
     done[i] = rebuilt;
@@ -88,7 +89,7 @@ Expr substitute(const Expr& e, const SymbolMap<Expr>& replacement) {
       args[k] = done[dag.arguments[i][k]];
       changed = changed || !args[k].same(n.arg(k));
     }
-    done[i] = changed ? Expr::create(n.op(), std::span<const Expr>(args, n.arity())) : n;
+    done[i] = changed ? n.with_args(std::span<const Expr>(args, n.arity())) : n;
   }
   return done[dag.roots[0]];
 }
@@ -104,6 +105,10 @@ double evaluate(const Expr& e, const std::function<double(SymbolId)>& symbol_val
       case Op::Symbol: v = symbol_value(n.symbol_id()); break;
       case Op::Time: v = time; break;
       case Op::Initial: v = 0.0; break;
+      case Op::Table1D: case Op::Table2D:
+        v = table_node_value(n.op(), n.symbol_id(), n.value(), value[dag.arguments[i][0]],
+                             value[dag.arguments[i][1]]);
+        break;
       default: {
         if (!is_numeric(n.op()))
           throw ModelError("cannot evaluate " + std::string(function_name(n.op())) +

@@ -6,6 +6,7 @@
 
 #include "core/common/error.hpp"
 #include "core/symbolic/analysis.hpp"
+#include "core/symbolic/interpolation.hpp"
 #include "core/symbolic/traversal.hpp"
 
 namespace causeway::symbolic {
@@ -76,6 +77,16 @@ Expr chain_rule(const Expr& root, const std::function<Expr(const Expr&)>& leaf) 
         r = Expr::create(Op::Smooth, {a(0).is_constant() && a(0).value() > 0 ? a(0) - 1.0 : a(0),
                                       da(1)});
         break;
+      case Op::Table1D:  // the segment is piecewise constant
+        r = table_lookup(static_cast<int>(n.symbol_id()), a(0), a(1), table_order(n.value()) + 1) * da(0);
+        break;
+      case Op::Table2D: {
+        int id = static_cast<int>(n.symbol_id());
+        int d1 = table_order_1(n.value()), d2 = table_order_2(n.value());
+        r = table_lookup_2d(id, a(0), a(1), d1 + 1, d2) * da(0) +
+            table_lookup_2d(id, a(0), a(1), d1, d2 + 1) * da(1);
+        break;
+      }
       case Op::Der:
         internal_error("differentiate: der() must be replaced by derivative symbols first");
     }
@@ -219,6 +230,13 @@ std::vector<Expr> local_partials(const Expr& n) {
       return {0.0, if_then_else(a(0), 1.0, 0.0), if_then_else(a(0), 0.0, 1.0)};
     case Op::NoEvent: return {1.0};
     case Op::Smooth: return {0.0, 1.0};
+    case Op::Table1D:
+      return {table_lookup(static_cast<int>(n.symbol_id()), a(0), a(1), table_order(n.value()) + 1), 0.0};
+    case Op::Table2D: {
+      int id = static_cast<int>(n.symbol_id());
+      int d1 = table_order_1(n.value()), d2 = table_order_2(n.value());
+      return {table_lookup_2d(id, a(0), a(1), d1 + 1, d2), table_lookup_2d(id, a(0), a(1), d1, d2 + 1)};
+    }
     case Op::Der:
       internal_error("gradient: der() must be replaced by derivative symbols first");
     default:

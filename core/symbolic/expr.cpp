@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/symbolic/interpolation.hpp"
 #include "core/symbolic/numeric.hpp"
 
 namespace causeway::symbolic {
@@ -208,6 +209,8 @@ Expr Expr::create(Op op, std::span<const Expr> args) {
     internal_error("wrong number of arguments for an expression node");
   if (op == Op::Constant || op == Op::Symbol || op == Op::Time)
     internal_error("leaves are made with Expr::constant, Expr::symbol, Expr::time");
+  if (op == Op::Table1D || op == Op::Table2D)
+    internal_error("table nodes are made with table_lookup (interpolation.hpp)");
   if (is_numeric(op) && !args.empty()) {
     bool all_constant = true;
     for (const Expr& e : args) all_constant = all_constant && e.is_constant();
@@ -219,6 +222,15 @@ Expr Expr::create(Op op, std::span<const Expr> args) {
   }
   if (auto simpler = simplify(op, args)) return *simpler;
   return Node::intern(op, 0.0, 0, args);
+}
+
+Expr Expr::with_args(std::span<const Expr> args) const {
+  if (op() == Op::Table1D)
+    return table_lookup(static_cast<int>(symbol_id()), args[0], args[1], table_order(value()));
+  if (op() == Op::Table2D)
+    return table_lookup_2d(static_cast<int>(symbol_id()), args[0], args[1], table_order_1(value()),
+                           table_order_2(value()));
+  return create(op(), args);
 }
 
 Expr Expr::create(Op op, std::initializer_list<Expr> args) {

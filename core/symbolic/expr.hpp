@@ -33,6 +33,9 @@ class Expr {
   // simplifications (x+0, x*1, x*0, --x, x^1, ...), then interns the node.
   static Expr create(Op op, std::span<const Expr> args);
   static Expr create(Op op, std::initializer_list<Expr> args);
+  // This node's operation (and the data a table node carries) over new
+  // arguments: what traversals use to rebuild a changed node.
+  Expr with_args(std::span<const Expr> args) const;
 
   inline Op op() const;
   inline std::size_t arity() const;

@@ -65,6 +65,7 @@ inline bool is_numeric(Op op) {
   switch (op) {
     case Op::Constant: case Op::Symbol: case Op::Time: case Op::Der: case Op::Pre:
     case Op::Initial: case Op::Sample: case Op::Edge: case Op::Change:
+    case Op::Table1D: case Op::Table2D:  // need their node's table: interpolation.hpp
       return false;
     default:
       return true;

@@ -30,6 +30,10 @@ enum class Op : std::uint8_t {
   Sample,     // sample(start, period)
   Edge,       // edge(b)
   Change,     // change(v)
+  // interpolation tables (interpolation.hpp): the table id is the node's
+  // symbol field, the derivative order its value field
+  Table1D,  // (u, segment)
+  Table2D,  // (u1, u2)
 };
 
 // How many arguments an operation takes (-1: not fixed).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/symbolic/interpolation.hpp"
 #include "core/symbolic/traversal.hpp"
 
 namespace causeway::symbolic {
@@ -97,6 +98,20 @@ std::string to_modelica(const Expr& root) {
       case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
         s = arg(0, kAdditive) + std::string(infix(n.op())) + arg(1, kAdditive);
         break;
+      case Op::Table1D: {  // "table(tab.table[:,2], u)", "der1 table(...)" for a derivative
+        const Table1D& t = table_1d(static_cast<int>(n.symbol_id()));
+        int order = table_order(n.value());
+        s = std::string(order ? "derivative" + std::to_string(order) + "_" : "") + "table(\"" +
+            t.name() + "\", " + text[dag.arguments[i][0]] + ")";
+        break;
+      }
+      case Op::Table2D: {
+        const Table2D& t = table_2d(static_cast<int>(n.symbol_id()));
+        int d1 = table_order_1(n.value()), d2 = table_order_2(n.value());
+        s = std::string(d1 || d2 ? "derivative" + std::to_string(d1) + std::to_string(d2) + "_" : "") +
+            "table(\"" + t.name() + "\", " + text[dag.arguments[i][0]] + ", " + text[dag.arguments[i][1]] + ")";
+        break;
+      }
       default: {
         s = std::string(function_name(n.op())) + "(";
         for (std::size_t k = 0; k < n.arity(); ++k) {

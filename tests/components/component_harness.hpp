@@ -4,6 +4,7 @@
 // evaluator over values given by name ("v", "p.i", "der(v)", "R").
 // Parameters without a given value take their declared binding, so a test
 // that leaves them out checks the defaults.
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -15,7 +16,10 @@ namespace causeway::components::testing {
 
 class ComponentHarness {
  public:
-  explicit ComponentHarness(const std::string& type_name);
+  // `before_configure` may set parameters (a table, a size) before the
+  // component's configure() runs with its parameters' values.
+  explicit ComponentHarness(const std::string& type_name,
+                            const std::function<void(model::Component&)>& before_configure = {});
 
   model::Component& component() { return *component_; }
   const std::vector<model::Equation>& equations() const { return equations_; }

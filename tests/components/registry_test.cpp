@@ -28,6 +28,15 @@ std::vector<std::string> library_types() {
 
 class LibraryType : public ::testing::TestWithParam<std::string> {};
 
+// Table blocks have an empty table by default (as in MSL), which is an
+// error when built: give every such type a small table.
+void give_tables(model::Component& c) {
+  model::ArrayParameter* table = c.find_array("table");
+  if (!table || !table->matrix || table->rows > 0) return;
+  std::vector<symbolic::Expr> rows{0.0, 0.0, 1.0, 0.0, 1.0, 2.0, 1.0, 3.0, 4.0};
+  table->assign_matrix(3, 3, rows);
+}
+
 TEST_P(LibraryType, IsRegisteredWithADescription) {
   const model::TypeEntry* entry = model::Registry::global().find(GetParam());
   ASSERT_NE(entry, nullptr);
@@ -36,13 +45,13 @@ TEST_P(LibraryType, IsRegisteredWithADescription) {
 }
 
 TEST_P(LibraryType, CreatesAnInstanceOfItsType) {
-  ComponentHarness h(GetParam());
+  ComponentHarness h(GetParam(), give_tables);
   EXPECT_EQ(h.component().type_name(), GetParam());
   EXPECT_FALSE(h.component().description().empty());
 }
 
 TEST_P(LibraryType, EveryParameterAndVariableIsDescribed) {
-  ComponentHarness h(GetParam());
+  ComponentHarness h(GetParam(), give_tables);
   for (const auto& p : h.component().parameters()) EXPECT_FALSE(p->description.empty()) << p->name;
   for (const auto& v : h.component().variables()) EXPECT_FALSE(v->description.empty()) << v->name;
 }
@@ -50,7 +59,7 @@ TEST_P(LibraryType, EveryParameterAndVariableIsDescribed) {
 // Modelica's balance rule: equations = unknowns - (flows + inputs of its
 // connectors); connection equations supply the rest.
 TEST_P(LibraryType, IsBalanced) {
-  ComponentHarness h(GetParam());
+  ComponentHarness h(GetParam(), give_tables);
   EXPECT_EQ(static_cast<int>(h.equations().size()) + h.when_equation_count(),
             h.unknown_count() - h.connector_flow_and_input_count());
 }

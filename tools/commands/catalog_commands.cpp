@@ -1,10 +1,12 @@
 // `list` and `info`: what the component library holds, from the same
 // declarations the components make (nothing is written twice).
 #include <cstdio>
+#include <functional>
 
 #include "core/common/error.hpp"
 #include "core/model/registry.hpp"
 #include "core/pipeline/output_selection.hpp"
+#include "core/symbolic/analysis.hpp"
 #include "core/symbolic/print.hpp"
 #include "tools/commands/commands.hpp"
 
@@ -46,6 +48,20 @@ int info_command(const std::string& type) {
     }
   }
   auto component = registry.create(full);
+  // Declarations that follow from parameters (configure()) with the defaults.
+  std::string configure_note;
+  try {
+    std::function<double(const symbolic::Expr&)> value = [&](const symbolic::Expr& e) {
+      return symbolic::evaluate(e, [&](symbolic::SymbolId s) -> double {
+        for (const auto& p : component->parameters())
+          if (p->symbol == s) return value(p->binding);
+        throw ModelError("'" + symbolic::symbol_name(s) + "' has no default");
+      });
+    };
+    component->configure(value);
+  } catch (const ModelError& e) {
+    configure_note = e.message();
+  }
   component->assign_names("");
   std::printf("%s%s\n  %s\n", full.c_str(), registry.find(full)->is_partial ? " (partial)" : "",
               component->description().c_str());
@@ -58,15 +74,37 @@ int info_command(const std::string& type) {
     }
   if (!any) std::printf("  (none)\n");
   std::printf("parameters:\n");
-  if (component->parameters().empty()) std::printf("  (none)\n");
-  for (const auto& p : component->parameters())
+  if (component->parameters().empty() && component->arrays().empty() && component->strings().empty())
+    std::printf("  (none)\n");
+  for (const auto& p : component->parameters()) {
+    std::string value = symbolic::to_modelica(p->binding);
+    if (!p->literals.empty() && p->binding.is_constant()) {
+      auto k = static_cast<std::size_t>(p->binding.value());
+      if (k >= 1 && k <= p->literals.size()) value = p->literals[k - 1];
+    }
     std::printf("  %-12s [%s] = %s  %s\n", p->name.c_str(), p->unit.empty() ? "1" : p->unit.c_str(),
-                symbolic::to_modelica(p->binding).c_str(), p->description.c_str());
+                value.c_str(), p->description.c_str());
+  }
+  for (const auto& a : component->arrays()) {
+    std::string value;
+    if (a->matrix) {
+      value = "[" + std::to_string(a->rows) + " x " + std::to_string(a->columns) + " matrix]";
+    } else {
+      for (const auto& e : a->elements) value += (value.empty() ? "" : ", ") + symbolic::to_modelica(e);
+      value = "{" + value + "}";
+    }
+    std::printf("  %-12s [%s] = %s  %s\n", (a->name + (a->matrix ? "[:, :]" : "[:]")).c_str(),
+                a->unit.empty() ? "1" : a->unit.c_str(), value.c_str(), a->description.c_str());
+  }
+  for (const auto& s : component->strings())
+    std::printf("  %-12s [String] = \"%s\"  %s\n", s->name.c_str(), s->value.c_str(), s->description.c_str());
   std::printf("variables:\n");
   for (const auto& v : component->variables())
     std::printf("  %-12s [%s]  %s\n", v->name.empty() ? "(value)" : v->name.c_str(),
                 v->unit.empty() ? "1" : v->unit.c_str(), v->description.c_str());
-  if (!component->is_connector()) {
+  if (!configure_note.empty()) {
+    std::printf("equations: depend on the parameters (%s)\n", configure_note.c_str());
+  } else if (!component->is_connector()) {
     model::Equations eq;
     component->collect_equations(eq);
     std::printf("equations:\n");

@@ -1,0 +1,36 @@
+#pragma once
+// Blocks.Sources.CombiTimeTable: table look-up with respect to time (MSL 4.0).
+//   connectors  y[1..n] (RealOutput), n = size(columns)
+//   parameters  the table parameters of Blocks/Tables/table_block.hpp
+//               (first column: time); extrapolation default LastTwoPoints
+//               timeScale [s] = 1     time scale of the first column (3600: hours)
+//               offset[:] = {0}       offsets of the outputs (one for all, or one each)
+//               startTime [s] = 0     y = offset for time < startTime
+//               shiftTime [s] = startTime  shift of the first column
+//               timeEvents = Always   Always, AtDiscontinuities, NoTimeEvents
+//   equations   y[i] = offset[i] + (if time < startTime then 0
+//                                   else f_i((time - shiftTime)/timeScale))
+// The table's breakpoints are time events (timeEvents): they are hit
+// exactly, and the segment an output follows is held between them.
+#include "components/Blocks/Tables/table_block.hpp"
+
+namespace causeway::components::blocks {
+
+class CombiTimeTable : public TableBlock {
+ public:
+  CombiTimeTable();
+  void configure(const model::ParameterEvaluator& value) override;
+  void equations(model::Equations& eq) const override;
+
+ private:
+  model::Expr timeScale, startTime, shiftTime, timeEvents;
+  const model::ArrayParameter* offset = nullptr;
+  std::vector<model::Expr> y;
+  std::vector<std::vector<double>> rows_;
+  std::vector<std::size_t> columns_used_;
+  symbolic::Smoothness smoothness_value_{};
+  symbolic::Extrapolation extrapolation_value_{};
+  symbolic::TimeEvents time_events_value_{};
+};
+
+}  // namespace causeway::components::blocks

@@ -1,0 +1,41 @@
+#include "components/Blocks/Tables/CombiTable2Ds.hpp"
+
+#include "core/common/error.hpp"
+#include "core/model/registry.hpp"
+#include "domains/blocks/RealSignal.hpp"
+
+namespace causeway::components::blocks {
+
+CombiTable2Ds::CombiTable2Ds() : TableBlock("LastTwoPoints") {
+  u1 = connector<domains::blocks::RealInput>("u1").value;
+  u2 = connector<domains::blocks::RealInput>("u2").value;
+  y = connector<domains::blocks::RealOutput>("y").value;
+}
+
+void CombiTable2Ds::configure(const model::ParameterEvaluator& value) {
+  rows_ = table_rows(value);
+  if (rows_.size() < 2 || rows_[0].size() < 2)
+    throw ModelError("a two-dimensional table needs the u2 grid in its first row, the u1 grid in its "
+                     "first column and at least one value: at least 2 rows and 2 columns",
+                     where(), path());
+  smoothness_value_ = smoothness(value);
+  extrapolation_value_ = extrapolation(value);
+}
+
+void CombiTable2Ds::equations(model::Equations& eq) const {
+  std::vector<double> grid1, grid2(rows_[0].begin() + 1, rows_[0].end()), values;
+  for (std::size_t r = 1; r < rows_.size(); ++r) {
+    grid1.push_back(rows_[r][0]);
+    values.insert(values.end(), rows_[r].begin() + 1, rows_[r].end());
+  }
+  std::string label = column_label(2);
+  label = label.substr(0, label.rfind('['));
+  int id = symbolic::register_table(
+      symbolic::Table2D(grid1, grid2, values, smoothness_value_, extrapolation_value_, label));
+  eq.add(y == symbolic::table_lookup_2d(id, u1, u2));
+}
+
+CAUSEWAY_COMPONENT(CombiTable2Ds, "Blocks.Tables.CombiTable2Ds",
+                   "Table look-up in two dimensions (matrix or CSV file) with two inputs and one output");
+
+}  // namespace causeway::components::blocks
