@@ -197,6 +197,7 @@ class Instantiator {
         throw ModelError("'" + type.registry_name + "' is a partial model: extend it in a sub-model "
                          "(`extends:`) instead of instantiating it", decl.type.where);
       component = model::Registry::global().create(type.registry_name);
+      component->set_where(decl.where);
       apply(*component);
       configure(*component);
       apply_modifiers(decl, *component, outer, true);
@@ -274,7 +275,8 @@ class Instantiator {
     try {
       c.configure([this, &c](const Expr& e) { return parameters_.evaluate(e, c.where()); });
     } catch (const ModelError& error) {
-      throw error.in_component(c.path());
+      if (error.where().known()) throw error.in_component(c.path());
+      throw ModelError(error.message(), c.where(), c.path());  // at the component's declaration
     }
     register_parameters(c);
   }

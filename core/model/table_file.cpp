@@ -61,10 +61,12 @@ std::vector<std::vector<double>> read_table_file(const std::string& path, const 
     }
     first_content = false;
     SourceLocation here{path, line_number, 1};
-    if (!numeric) throw ModelError("'" + bad + "' is not a number", here);
+    // The error is in the file; say which netlist line named it.
+    std::string named = where.known() ? " (table file named at " + where.str() + ")" : "";
+    if (!numeric) throw ModelError("'" + bad + "' is not a number" + named, here);
     if (!rows.empty() && numbers.size() != rows[0].size())
       throw ModelError("this row has " + std::to_string(numbers.size()) + " numbers, the first has " +
-                           std::to_string(rows[0].size()),
+                           std::to_string(rows[0].size()) + named,
                        here);
     rows.push_back(numbers);
   }

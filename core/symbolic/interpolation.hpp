@@ -54,6 +54,7 @@ class Table1D {
 
   std::size_t size() const { return x_.size(); }
   const std::string& name() const { return name_; }
+  void rename(std::string name) { name_ = std::move(name); }
   Smoothness smoothness() const { return smoothness_; }
   Extrapolation extrapolation() const { return extrapolation_; }
   TimeEvents time_events() const { return time_events_; }
@@ -82,6 +83,7 @@ class Table2D {
   // Derivative orders d1, d2 (0 or 1 each; higher orders are zero).
   double value(double u1, double u2, int d1, int d2) const;
   const std::string& name() const { return name_; }
+  void rename(std::string name) { name_ = std::move(name); }
 
  private:
   std::vector<double> u1_, u2_, z_;

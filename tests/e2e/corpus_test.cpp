@@ -17,7 +17,8 @@ const char* const kCorpusCases[] = {
     "unknown_component_type", "unknown_parameter",       "wrong_unit_dimension",
     "yaml_syntax_error",      "missing_ground",          "unknown_experiment_key",
     "undeclared_variable",    "incompatible_connectors", "finite_time_blowup",
-    "relay_chattering",
+    "relay_chattering",       "table_file_ragged",       "table_file_missing",
+    "unknown_enumeration_literal", "table_not_ascending", "matrix_for_vector",
 };
 
 std::string corpus_file(const std::string& name) {
@@ -28,6 +29,7 @@ std::string corpus_file(const std::string& name) {
 struct Expectation {
   int exit_status = -1;
   std::string line;  // a number, "any" or "none"
+  std::string file;  // whose LINE it is, relative to the corpus file; default the corpus file
   std::vector<std::string> messages;
 };
 
@@ -43,6 +45,7 @@ Expectation read_expectation(const std::string& path) {
   while (std::getline(in, text) && text.rfind('#', 0) == 0) {
     if (auto v = value_of("expect-exit")) expectation.exit_status = std::stoi(*v);
     if (auto v = value_of("expect-line")) expectation.line = *v;
+    if (auto v = value_of("expect-file")) expectation.file = *v;
     if (auto v = value_of("expect-message")) expectation.messages.push_back(*v);
   }
   return expectation;
@@ -73,9 +76,12 @@ TEST_P(CorpusCase, FailsWithTheExpectedStatusAndMessage) {
   if (expectation.line != "none") {
     // FILE:LINE:COL: error: ..., with the file as given on the command line.
     std::string line_pattern = expectation.line == "any" ? "[0-9]+" : expectation.line;
-    std::regex location(regex_escape(file) + ":" + line_pattern + ":[0-9]+: error: ");
+    std::string located = expectation.file.empty()
+                              ? file
+                              : (std::filesystem::path(file).parent_path() / expectation.file).string();
+    std::regex location(regex_escape(located) + ":" + line_pattern + ":[0-9]+: error: ");
     EXPECT_TRUE(std::regex_search(cli.err, location))
-        << "expected '" << file << ":" << expectation.line << ":COL: error: ...', got:\n"
+        << "expected '" << located << ":" << expectation.line << ":COL: error: ...', got:\n"
         << cli.err;
   }
   for (const auto& fragment : expectation.messages)

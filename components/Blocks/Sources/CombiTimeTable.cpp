@@ -15,29 +15,23 @@ CombiTimeTable::CombiTimeTable() : TableBlock("LastTwoPoints") {
 }
 
 void CombiTimeTable::configure(const model::ParameterEvaluator& value) {
-  rows_ = table_rows(value);
-  columns_used_ = output_columns(value, rows_[0].size());
-  if (offset->size() != 1 && offset->size() != columns_used_.size())
+  auto rows = table_rows(value);
+  auto columns = columns_used_ = output_columns(value, rows[0].size());
+  if (offset->size() != 1 && offset->size() != columns.size())
     throw ModelError("offset has " + std::to_string(offset->size()) + " elements; give one, or one per output (" +
-                         std::to_string(columns_used_.size()) + ")",
+                         std::to_string(columns.size()) + ")",
                      offset->where.known() ? offset->where : where(), path());
   if (!(value(timeScale) > 0)) throw ModelError("timeScale must be positive", where(), path());
-  smoothness_value_ = smoothness(value);
-  extrapolation_value_ = extrapolation(value);
-  time_events_value_ = static_cast<symbolic::TimeEvents>(static_cast<int>(value(timeEvents)));
-  y = declare_outputs(columns_used_.size());
+  auto events = static_cast<symbolic::TimeEvents>(static_cast<int>(value(timeEvents)));
+  tables_ = column_tables(rows, columns, value, events);
+  y = declare_outputs(columns.size());
 }
 
 void CombiTimeTable::equations(model::Equations& eq) const {
-  std::vector<double> t;
-  for (const auto& row : rows_) t.push_back(row[0]);
   model::Expr table_time = (symbolic::Expr::time() - shiftTime) / timeScale;
   model::Expr before_start = symbolic::less(symbolic::Expr::time(), startTime);
   for (std::size_t k = 0; k < y.size(); ++k) {
-    std::vector<double> values;
-    for (const auto& row : rows_) values.push_back(row[columns_used_[k] - 1]);
-    int id = symbolic::register_table(symbolic::Table1D(t, values, smoothness_value_, extrapolation_value_,
-                                                        column_label(columns_used_[k]), time_events_value_));
+    int id = register_column(tables_[k], columns_used_[k]);
     const model::Expr& o = offset->size() == 1 ? (*offset)[0] : (*offset)[k];
     eq.add(y[k] == o + symbolic::if_then_else(before_start, 0.0, symbolic::table_lookup(id, table_time)));
   }

@@ -26,11 +26,8 @@ class CombiTimeTable : public TableBlock {
   model::Expr timeScale, startTime, shiftTime, timeEvents;
   const model::ArrayParameter* offset = nullptr;
   std::vector<model::Expr> y;
-  std::vector<std::vector<double>> rows_;
+  std::vector<symbolic::Table1D> tables_;  // checked in configure(), registered by equations()
   std::vector<std::size_t> columns_used_;
-  symbolic::Smoothness smoothness_value_{};
-  symbolic::Extrapolation extrapolation_value_{};
-  symbolic::TimeEvents time_events_value_{};
 };
 
 }  // namespace causeway::components::blocks

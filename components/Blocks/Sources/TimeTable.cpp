@@ -21,16 +21,20 @@ void TimeTable::configure(const model::ParameterEvaluator& value) {
                          std::to_string(table->rows) + " x " + std::to_string(table->columns) + ")",
                      table->where.known() ? table->where : where(), path());
   if (!(value(timeScale) > 0)) throw ModelError("timeScale must be positive", where(), path());
+  std::vector<double> time, values;
   for (std::size_t r = 0; r < table->rows; ++r) {
-    time_.push_back(value(table->at(r, 0)));
-    values_.push_back(value(table->at(r, 1)));
+    time.push_back(value(table->at(r, 0)));
+    values.push_back(value(table->at(r, 1)));
   }
+  table1d_.emplace(time, values, symbolic::Smoothness::LinearSegments, symbolic::Extrapolation::LastTwoPoints,
+                   "table", symbolic::TimeEvents::Always);
 }
 
 void TimeTable::equations(model::Equations& eq) const {
-  int id = symbolic::register_table(symbolic::Table1D(time_, values_, symbolic::Smoothness::LinearSegments,
-                                                      symbolic::Extrapolation::LastTwoPoints,
-                                                      path() + ".table", symbolic::TimeEvents::Always));
+  if (!table1d_) return;  // not configured: no table yet
+  symbolic::Table1D t1 = *table1d_;
+  t1.rename(path() + ".table");
+  int id = symbolic::register_table(std::move(t1));
   model::Expr t = symbolic::Expr::time();
   eq.add(y == offset + symbolic::if_then_else(symbolic::less(t, startTime), 0.0,
                                               symbolic::table_lookup(id, (t - shiftTime) / timeScale)));

@@ -11,7 +11,10 @@
 //                             else f((time - shiftTime)/timeScale))
 //               f linear between rows, linear through the last two rows
 //               beyond the table; every row is a time event.
-#include "components/Blocks/Tables/table_block.hpp"
+#include <optional>
+
+#include "core/model/component.hpp"
+#include "core/symbolic/interpolation.hpp"
 
 namespace causeway::components::blocks {
 
@@ -24,7 +27,7 @@ class TimeTable : public model::Component {
  private:
   model::Expr y, offset, startTime, timeScale, shiftTime;
   const model::ArrayParameter* table = nullptr;
-  std::vector<double> time_, values_;
+  std::optional<symbolic::Table1D> table1d_;  // checked in configure(), registered by equations()
 };
 
 }  // namespace causeway::components::blocks

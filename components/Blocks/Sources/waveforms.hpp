@@ -1,9 +1,11 @@
 #pragma once
 // The signal shapes shared by the Blocks.Sources blocks and the electrical
 // sources built on them (MSL 4.0 drives StepVoltage with Blocks.Sources.Step,
-// SineVoltage with Blocks.Sources.Sine). Each is `offset` before `startTime`.
+// SineVoltage with Blocks.Sources.Sine, TrapezoidVoltage with
+// Blocks.Sources.Trapezoid). Each is `offset` before `startTime`.
 #include <numbers>
 
+#include "core/model/component.hpp"
 #include "core/symbolic/expr.hpp"
 
 namespace causeway::components::blocks {
@@ -24,5 +26,42 @@ inline symbolic::Expr sine_waveform(const symbolic::Expr& amplitude, const symbo
   Expr wave = amplitude * sin(2.0 * std::numbers::pi * f * (Expr::time() - startTime) + phase);
   return offset + if_then_else(less(Expr::time(), startTime), 0.0, wave);
 }
+
+// Blocks.Sources.Trapezoid's parameters (TrapezoidVoltage passes V as amplitude).
+struct TrapezoidParameters {
+  symbolic::Expr amplitude, rising, width, falling, period, nperiod, offset, startTime;
+};
+
+// The discrete state of a trapezoid, declared on its source by declare_trapezoid:
+//   T_start        start time of the current period (MSL)
+//   count          period count: 0 in the first period, -1 before startTime (MSL)
+//   count_high, count_falling, count_low
+//                  the period in which the high phase, the falling phase and the
+//                  low phase last began (-1 before their first instant)
+struct TrapezoidWaveform {
+  TrapezoidParameters parameters;
+  symbolic::Expr T_start, count, count_high, count_falling, count_low;
+};
+
+TrapezoidWaveform declare_trapezoid(model::Component& source,
+                                    const TrapezoidParameters& parameters);
+
+// Adds the when clauses of the four edges and returns the waveform: MSL's
+//   offset + (if time < startTime or nperiod == 0 or (nperiod > 0 and count >= nperiod)
+//               then 0
+//             else if time < T_start + T_rising then amplitude*(time - T_start)/rising
+//             else if time < T_start + T_width then amplitude
+//             else if time < T_start + T_falling
+//               then amplitude*(T_start + T_falling - time)/falling
+//             else 0)
+// with T_rising = rising, T_width = T_rising + width, T_falling = T_width + falling.
+// Each edge is a sample(startTime + T_edge, period) clock, so every edge is a
+// time event, hit exactly, where MSL's time < T_start + ... would be a state
+// event on the discrete T_start. A clock counts its instants; a phase is on
+// while its count equals the period count, which orders edges that fall on
+// the same instant (rising = 0; T_falling = period) and ignores phases that
+// begin only after the next period has (T_falling > period: MSL cuts the
+// falling edge off there too).
+symbolic::Expr trapezoid_equations(model::Equations& eq, const TrapezoidWaveform& waveform);
 
 }  // namespace causeway::components::blocks

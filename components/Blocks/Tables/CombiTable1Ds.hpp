@@ -20,10 +20,8 @@ class CombiTable1Ds : public TableBlock {
  private:
   model::Expr u;
   std::vector<model::Expr> y;
-  std::vector<std::vector<double>> rows_;
+  std::vector<symbolic::Table1D> tables_;  // checked in configure(), registered by equations()
   std::vector<std::size_t> columns_used_;
-  symbolic::Smoothness smoothness_value_{};
-  symbolic::Extrapolation extrapolation_value_{};
 };
 
 }  // namespace causeway::components::blocks

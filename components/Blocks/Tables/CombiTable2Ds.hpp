@@ -8,6 +8,8 @@
 //               the u1 grid, table[2:end, 2:end] the values; table[1, 1] is
 //               not used.
 //   equations   y = f(u1, u2), bilinear in each grid cell
+#include <optional>
+
 #include "components/Blocks/Tables/table_block.hpp"
 
 namespace causeway::components::blocks {
@@ -20,9 +22,7 @@ class CombiTable2Ds : public TableBlock {
 
  private:
   model::Expr u1, u2, y;
-  std::vector<std::vector<double>> rows_;
-  symbolic::Smoothness smoothness_value_{};
-  symbolic::Extrapolation extrapolation_value_{};
+  std::optional<symbolic::Table2D> table2d_;  // checked in configure(), registered by equations()
 };
 
 }  // namespace causeway::components::blocks

@@ -71,10 +71,30 @@ symbolic::Extrapolation TableBlock::extrapolation(const model::ParameterEvaluato
 }
 
 std::string TableBlock::column_label(std::size_t column) const {
-  // Called from equations(), when the component has its place in the model.
-  std::string source = fileName_->value != "NoName" && !fileName_->value.empty() ? fileName_->value
-                                                                                  : path() + ".table";
+  std::string source = fileName_->value != "NoName" && !fileName_->value.empty()
+                           ? fileName_->value
+                           : (path().empty() ? "table" : path() + ".table");
   return source + "[:," + std::to_string(column) + "]";
+}
+
+std::vector<symbolic::Table1D> TableBlock::column_tables(const std::vector<std::vector<double>>& rows,
+                                                         const std::vector<std::size_t>& columns,
+                                                         const model::ParameterEvaluator& value,
+                                                         symbolic::TimeEvents events) const {
+  std::vector<double> x;
+  for (const auto& row : rows) x.push_back(row[0]);
+  std::vector<symbolic::Table1D> tables;
+  for (std::size_t column : columns) {
+    std::vector<double> y;
+    for (const auto& row : rows) y.push_back(row[column - 1]);
+    tables.emplace_back(x, y, smoothness(value), extrapolation(value), column_label(column), events);
+  }
+  return tables;
+}
+
+int TableBlock::register_column(symbolic::Table1D table, std::size_t column) const {
+  table.rename(column_label(column));
+  return symbolic::register_table(std::move(table));
 }
 
 std::vector<model::Expr> TableBlock::declare_outputs(std::size_t n) {

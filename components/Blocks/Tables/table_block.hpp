@@ -31,8 +31,18 @@ class TableBlock : public model::Component {
                                           std::size_t table_columns) const;
   symbolic::Smoothness smoothness(const model::ParameterEvaluator& value) const;
   symbolic::Extrapolation extrapolation(const model::ParameterEvaluator& value) const;
-  // A label for messages: "tab.table[:,2]" or "data/route.csv[:,2]".
+  // A label for messages and listings: "tab.table[:,2]" or "data/route.csv[:,2]"
+  // ("table[:,2]" while the component has no place in the model yet).
   std::string column_label(std::size_t column) const;
+  // Registers a table checked in configure() under its label in the model.
+  int register_column(symbolic::Table1D table, std::size_t column) const;
+
+  // The interpolation tables of the given columns over column 1, checked
+  // (ascending abscissa, finite numbers) so errors show when the model is built.
+  std::vector<symbolic::Table1D> column_tables(const std::vector<std::vector<double>>& rows,
+                                               const std::vector<std::size_t>& columns,
+                                               const model::ParameterEvaluator& value,
+                                               symbolic::TimeEvents events) const;
 
   // Declares y[1..n] (RealOutput) and returns their values.
   std::vector<model::Expr> declare_outputs(std::size_t n);

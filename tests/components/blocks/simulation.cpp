@@ -4,11 +4,9 @@
 
 #include <filesystem>
 
-#include "core/pipeline/pipeline.hpp"
-
 namespace causeway::components::testing {
 
-e2e::CsvTable simulate_netlist(const std::string& relative_path) {
+SimulationRun run_netlist(const std::string& relative_path, bool event_rows) {
   namespace fs = std::filesystem;
   const fs::path netlist = fs::path(CAUSEWAY_SOURCE_DIR) / relative_path;
   const fs::path result =
@@ -19,10 +17,11 @@ e2e::CsvTable simulate_netlist(const std::string& relative_path) {
   pipeline::SimulationOptions options;
   options.output_file = result.string();
   options.progress = false;
-  pipeline::simulate(model, options);
-  e2e::CsvTable table = e2e::CsvTable::read(result);
+  options.event_rows = event_rows;
+  const pipeline::SimulationResult run = pipeline::simulate(model, options);
+  SimulationRun out{e2e::CsvTable::read(result), run};
   fs::remove(result);
-  return table;
+  return out;
 }
 
 }  // namespace causeway::components::testing
