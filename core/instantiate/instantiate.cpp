@@ -227,6 +227,8 @@ class Instantiator {
         if (apply) (*apply)(c);
       };
       build_model(m, *component, types, false, &both);
+      // Modifiers of the base's inner components ("R1.R") once those exist.
+      apply_modifiers(pseudo, *component, self, true);
       register_parameters(*component);
       return component;
     }

@@ -239,6 +239,33 @@ TEST(Instantiate, ExtendsGivesTheBaseDeclarationsAndTheExtraEquation) {
   EXPECT_DOUBLE_EQ(values.at("Rnl.R0"), 1.0);
 }
 
+// `extends: {type: Base, R1.R: ...}` modifies an inner component of the base.
+TEST(Instantiate, ExtendsModifiesInnerComponentsOfTheBase) {
+  Instance instance = instance_of(R"(
+model: Derived
+uses: [ElectricalMagnetic.Analog.Basic]
+models:
+  Divider:
+    components:
+      R1: {type: Resistor, R: 1}
+      R2: {type: Resistor, R: 2}
+    connections:
+      - [R1.n, R2.p]
+    connectors: {p: R1.p, n: R2.n}
+  Stiffer:
+    extends: {type: Divider, R1.R: 10, R2.R: 20}
+components:
+  d: {type: Stiffer}
+  G: {type: Ground}
+connections:
+  - [d.n, G.p]
+  - [d.p, G.p]
+)");
+  auto values = parameter_values(instance);
+  EXPECT_DOUBLE_EQ(values.at("d.R1.R"), 10.0);
+  EXPECT_DOUBLE_EQ(values.at("d.R2.R"), 20.0);
+}
+
 TEST(Instantiate, PartialTypeCannotBeInstantiated) {
   std::string message = error_of([] {
     instance_of(
