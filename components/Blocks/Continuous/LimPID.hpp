@@ -6,8 +6,7 @@
 // state xi (MSL's I.y) and the derivative state xd (MSL's D.x).
 //   connectors  u_s (RealInput, setpoint), u_m (RealInput, measurement),
 //               y (RealOutput, limited actuator signal)
-//   parameters  controllerType = 4     1 = P, 2 = PI, 3 = PD, 4 = PID (MSL's
-//                                      SimpleController enumeration, in its order)
+//   parameters  controllerType = PID     P, PI, PD, PID (MSL's SimpleController, or 1..4)
 //               k            = 1       gain of the controller
 //               Ti     [s]   = 0.5     time constant of the integrator
 //               Td     [s]   = 0.1     time constant of the derivative block
@@ -17,11 +16,13 @@
 //               wd           = 0       setpoint weight of the derivative block
 //               Ni           = 0.9     Ni*Ti is the time constant of the anti-windup compensation
 //               Nd           = 10      the higher Nd, the more ideal the derivative block
-//               xi_start     = 0       initial value of the integrator output
-//               xd_start     = 0       initial value of the derivative block's state
+//               initType     = NoInit  NoInit, SteadyState, InitialState, InitialOutput
+//               xi_start     = 0       initial or guess value of the integrator output
+//               xd_start     = 0       initial or guess value of the derivative block's state
+//               y_start      = 0       initial value of the output (within yMin .. yMax)
 //               strict       = false   true: limiter with noEvent(..)
 //   variables   controlError = u_s - u_m
-//               xi (start xi_start, fixed), xd (start xd_start, fixed)
+//               xi (start xi_start), xd (start xd_start)
 //               y_unlimited   the controller output before the limiter (MSL: limiter.u)
 //   equations   with_I = controllerType is PI or PID;  with_D = PD or PID (and Td >= eps)
 //               Tf = max(Td/Nd, 1e-14)                                   (MSL: D.T)
@@ -31,23 +32,33 @@
 //                                + (if with_D then Td/Tf*(wd*u_s - u_m - xd) else 0))
 //               y = smooth(0, if y_unlimited > yMax then yMax
 //                             else if y_unlimited < yMin then yMin else y_unlimited)
-// An unused state (xi without I, xd without D) stays at its start value.
-// Both states start fixed, as MSL's default initType = InitialState. Not
-// offered: initType, y_start, the feed-forward input (withFeedForward, kFF),
-// homotopyType and the deprecated limitsAtInit.
+//   initial     as MSL's table (PID.hpp): I gets SteadyState (der(xi) = 0) or
+//               InitialState (xi = xi_start), else NoInit; D gets SteadyState
+//               (der(xd) = 0) for SteadyState and InitialOutput, InitialState
+//               (xd = xd_start), else NoInit; InitialOutput adds y_unlimited = y_start
+//               (MSL: gainPID.y). A y_start outside yMin .. yMax is an error (MSL).
+// MSL removes the I or D part when unused; here its state stays, constant,
+// with the initial equation xi = xi_start (or xd = xd_start) whatever initType.
+// MSL 4.0's default initType is NoInit: xi and xd then start from xi_start and
+// xd_start as the engine's guesses. Not offered: the feed-forward input
+// (withFeedForward, kFF) and homotopyType.
+#include "components/Blocks/Continuous/initialization.hpp"
 #include "core/model/component.hpp"
 
 namespace causeway::components::blocks {
 
-class LimPID : public model::Component {
+class LimPID : public InitializedBlock<model::Component> {
  public:
   LimPID();
+  void configure(const model::ParameterEvaluator& value) override;
   void equations(model::Equations& eq) const override;
 
  private:
   model::Expr u_s, u_m, y;
-  model::Expr controllerType, k, Ti, Td, yMax, yMin, wp, wd, Ni, Nd, xi_start, xd_start, strict;
+  model::Expr controllerType, k, Ti, Td, yMax, yMin, wp, wd, Ni, Nd, xi_start, xd_start, y_start,
+      strict;
   model::Expr controlError, xi, xd, y_unlimited;
+  bool with_I_ = true, with_D_ = true;  // of the configured controllerType (and Td)
 };
 
 }  // namespace causeway::components::blocks

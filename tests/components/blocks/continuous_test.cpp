@@ -19,10 +19,11 @@ void expect_start_is(ComponentHarness& h, const model::Variable& v, const std::s
   EXPECT_TRUE(v.start->same(h.parameter(parameter).expr())) << v.name;
 }
 
-TEST(Integrator, IntegratesKTimesTheInputFromAFixedStart) {
+TEST(Integrator, IntegratesKTimesTheInputFromYStart) {
   ComponentHarness h("Blocks.Continuous.Integrator");
   expect_start_is(h, output_value(h), "y_start");
-  EXPECT_TRUE(output_value(h).fixed);  // MSL: initType = InitialState
+  // MSL's initType = InitialState is an initial equation (init_type_test.cpp), not a fixed start.
+  EXPECT_FALSE(output_value(h).fixed);
   h.set("k", 3.0);
   h.set("u", 2.0);
   h.set("y", 100.0);
@@ -113,7 +114,8 @@ TEST(PID, SumsProportionalIntegralAndFilteredDerivativeParts) {
   const model::Variable& xd = *h.component().find_variable("xd");
   expect_start_is(h, xi, "xi_start");
   expect_start_is(h, xd, "xd_start");
-  EXPECT_TRUE(xi.fixed && xd.fixed);  // MSL: initType = InitialState
+  // initType = InitialState: initial equations (init_type_test.cpp), not fixed starts.
+  EXPECT_FALSE(xi.fixed || xd.fixed);
   const double k = 2, Ti = 0.5, Td = 0.2, Nd = 4, u = 1.5, xi_value = 0.3, xd_value = 0.7;
   const double Tf = Td / Nd;
   h.set("k", k);

@@ -4,6 +4,7 @@
 # and conservation laws.
 causeway_test(mechanics_component_tests
   SOURCES translational_test.cpp translational_sources_test.cpp rotational_test.cpp
+          friction_test.cpp
           machines_test.cpp physics_test.cpp mechanics_run.cpp
           ${PROJECT_SOURCE_DIR}/tests/components/component_harness.cpp
           ${PROJECT_SOURCE_DIR}/tests/e2e/csv_table.cpp

@@ -5,6 +5,7 @@
 causeway_test(switching_component_tests
   SOURCES ideal_test.cpp sources_test.cpp switching_simulation.cpp pulse_pwm_test.cpp
           rectifier_test.cpp buck_test.cpp opamp_test.cpp trapezoid_voltage_test.cpp
+          interleaved_pwm_test.cpp
           ${PROJECT_SOURCE_DIR}/tests/components/component_harness.cpp
           ${PROJECT_SOURCE_DIR}/tests/e2e/csv_table.cpp
   DEPENDS causeway_pipeline causeway_components causeway_domains)

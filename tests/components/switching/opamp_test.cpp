@@ -73,7 +73,8 @@ TEST(IdealizedOpAmpLimited, InvertingAmplifierHasGainMinusR2OverR1UntilItClips) 
       EXPECT_NEAR(t.value(r, "opAmp.v_in"), v_out / V0, 1e-12);  // virtual ground
     } else {
       ++clipped;
-      EXPECT_EQ(v_out, ideal > 0 ? limit : -limit) << "t = " << t.time(r);
+      // At the limit up to rounding of vps + (vps - vns)/2*(s - 1) with s ~ 1.
+      EXPECT_NEAR(v_out, ideal > 0 ? limit : -limit, 1e-12) << "t = " << t.time(r);
     }
     // The supply delivers what leaves the output: p_s = -v_out*out.i, with
     // out.i = R2.i - load.i (node equation at the output).

@@ -4,6 +4,7 @@
 causeway_test(thermal_component_tests
   SOURCES interfaces_test.cpp components_test.cpp sources_test.cpp sensors_test.cpp
           heating_test.cpp examples_test.cpp networks_test.cpp thermal_run.cpp
+          collector_test.cpp
           ${PROJECT_SOURCE_DIR}/tests/components/component_harness.cpp
   DEPENDS causeway_pipeline causeway_components causeway_domains)
 target_compile_definitions(thermal_component_tests PRIVATE CAUSEWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,49 @@
+#include "components/Mechanics/Rotational/Components/BearingFriction.hpp"
+
+#include "core/model/registry.hpp"
+
+namespace causeway::components::rotational {
+
+BearingFriction::BearingFriction()
+    : tau_Coulomb(parameter("tau_Coulomb", "N.m", 1.0,
+                            "Sliding friction torque at w = 0 (MSL: tau_pos[1, 2])")),
+      tau_prop(parameter("tau_prop", "N.m.s/rad", 0.0,
+                         "Velocity dependent friction: tau_pos(w) = tau_Coulomb + tau_prop*w")),
+      peak(parameter("peak", "", 1.0,
+                     "Peak for maximum friction torque at w==0 (tau0_max = peak*tau_Coulomb)")),
+      friction_(*this, mechanics::FrictionDomain::rotational()) {
+  phi = variable("phi", "rad",
+                 {.description = "Angle between shaft flanges (flange_a, flange_b) and support"});
+  tau = variable("tau", "N.m", {.description = "Friction torque"});
+  w = variable("w", "rad/s", {.description = "Absolute angular velocity of flange_a and flange_b"});
+  a = variable("a", "rad/s2",
+               {.description = "Absolute angular acceleration of flange_a and flange_b"});
+  lossPower = variable("lossPower", "W",
+                       {.description = "Loss power leaving component via heatPort "
+                                       "(> 0, if heat is flowing out of component)"});
+}
+
+void BearingFriction::equations(model::Equations& eq) const {
+  const mechanics::FrictionModes& f = friction_;
+  eq.add(f.tau0 == tau_Coulomb);
+  eq.add(f.tau0_max == peak * f.tau0);
+  eq.add(f.free == 0.0);
+  eq.add(phi == flange_a.phi);  // phi_support = 0 (useSupport = false)
+  eq.add(flange_b.phi == flange_a.phi);
+  eq.add(w == der(phi));
+  eq.add(a == der(w));
+  eq.add(f.w_relfric == w);
+  eq.add(f.a_relfric == a);
+  eq.add(flange_a.tau + flange_b.tau - tau == 0.0);
+  const model::Expr forward = tau_Coulomb + tau_prop * w;      // tau_pos(w)
+  const model::Expr backward = -(tau_Coulomb - tau_prop * w);  // -tau_pos(-w)
+  eq.add(tau == f.friction(forward, backward, forward, backward));
+  eq.add(lossPower == tau * f.w_relfric);
+  f.equations(eq);
+}
+
+CAUSEWAY_COMPONENT(BearingFriction, "Mechanics.Rotational.Components.BearingFriction",
+                   "Coulomb friction in bearings with stick/slip: tau = tau_Coulomb + "
+                   "tau_prop*|w| against the motion, stuck until |tau| > peak*tau_Coulomb");
+
+}  // namespace causeway::components::rotational

@@ -1,0 +1,62 @@
+#include "components/Mechanics/Rotational/Components/Brake.hpp"
+
+#include "core/model/registry.hpp"
+#include "domains/blocks/RealSignal.hpp"
+#include "domains/mechanics/signals.hpp"
+
+namespace causeway::components::rotational {
+
+Brake::Brake()
+    : mu_Coulomb(parameter("mu_Coulomb", "", 0.5,
+                           "Sliding friction coefficient at w = 0 (MSL: mu_pos[1, 2])")),
+      mu_prop(parameter("mu_prop", "s/rad", 0.0,
+                        "Velocity dependent friction coefficient: mu_pos(w) = mu_Coulomb + "
+                        "mu_prop*w (w >= 0)")),
+      peak(parameter("peak", "", 1.0,
+                     "Peak for maximum value of mu at w==0 (mu0_max = peak*mu_Coulomb)")),
+      cgeo(parameter("cgeo", "m", 1.0,
+                     "Geometry constant containing friction distribution assumption")),
+      fn_max(parameter("fn_max", "N", 1.0, "Maximum normal force")),
+      friction_(*this, mechanics::FrictionDomain::rotational()) {
+  phi = variable("phi", "rad",
+                 {.description = "Angle between shaft flanges (flange_a, flange_b) and support"});
+  tau = variable("tau", "N.m", {.description = "Brake friction torque"});
+  w = variable("w", "rad/s", {.description = "Absolute angular velocity of flange_a and flange_b"});
+  a = variable("a", "rad/s2",
+               {.description = "Absolute angular acceleration of flange_a and flange_b"});
+  mu0 = variable("mu0", "", {.description = "Friction coefficient for w=0 and forward sliding"});
+  fn = variable("fn", "N", {.description = "Normal force (=fn_max*f_normalized)"});
+  lossPower = variable("lossPower", "W",
+                       {.description = "Loss power leaving component via heatPort "
+                                       "(> 0, if heat is flowing out of component)"});
+  f_normalized = domains::mechanics::describe_signal(
+      connector<domains::blocks::RealInput>("f_normalized"), "",
+      "Normalized force signal 0..1 (normal force = fn_max*f_normalized; brake is active if > 0)");
+}
+
+void Brake::equations(model::Equations& eq) const {
+  const mechanics::FrictionModes& f = friction_;
+  eq.add(mu0 == mu_Coulomb);
+  eq.add(phi == flange_a.phi);  // phi_support = 0 (useSupport = false)
+  eq.add(flange_b.phi == flange_a.phi);
+  eq.add(w == der(phi));
+  eq.add(a == der(w));
+  eq.add(f.w_relfric == w);
+  eq.add(f.a_relfric == a);
+  eq.add(flange_a.tau + flange_b.tau - tau == 0.0);
+  eq.add(fn == fn_max * f_normalized);
+  eq.add(f.tau0 == mu0 * cgeo * fn);
+  eq.add(f.tau0_max == peak * f.tau0);
+  eq.add(f.free == less_equal(fn, 0.0));
+  const model::Expr forward = cgeo * fn * (mu_Coulomb + mu_prop * w);    // cgeo*fn*mu_pos(w)
+  const model::Expr backward = -cgeo * fn * (mu_Coulomb - mu_prop * w);  // -cgeo*fn*mu_pos(-w)
+  eq.add(tau == f.friction(forward, backward, forward, backward));
+  eq.add(lossPower == tau * f.w_relfric);
+  f.equations(eq);
+}
+
+CAUSEWAY_COMPONENT(Brake, "Mechanics.Rotational.Components.Brake",
+                   "Brake with stick/slip: tau = cgeo*fn*(mu_Coulomb + mu_prop*|w|) against the "
+                   "motion, fn = fn_max*f_normalized, stuck until |tau| > peak*tau0");
+
+}  // namespace causeway::components::rotational
