@@ -133,7 +133,9 @@ SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
     initial.split(x, y, yp);
     if (!events.relations_changed(integration.start_time, y.data(), yp.data())) break;
     if (round == 10) throw ModelError("initialization: the relations do not settle");
-    events.handle_event(integration.start_time, y.data(), yp.data(), nullptr);
+    // Still the initialization: initial() is true and `when initial()` fires
+    // again with the values just solved, not as an event after it.
+    events.initialize(integration.start_time, y.data(), yp.data());
   }
   dae.load_discrete_values();
   if (!newton.converged) {

@@ -109,9 +109,9 @@ TEST(MassWithStopAndFriction, BreaksAwayAndAcceleratesAgainstCoulombAndViscousFr
   EXPECT_LE(run.events, 4);
 }
 
-void expect_coast_to_rest(double v0) {
+void expect_coast_to_rest(double v0, const std::string& netlist = "friction_coast") {
   // m = 2 kg, F_Coulomb = 6 N, no other force: stops at v0*m/F_Coulomb = 1 s, s = 1.5 m.
-  FrictionRun run = simulate("friction_coast", {{"v0", std::to_string(v0)}});
+  FrictionRun run = simulate(netlist, {{"v0", std::to_string(v0)}});
   const e2e::CsvTable& t = run.table;
   const double direction = v0 > 0 ? 1.0 : -1.0, stop_time = std::fabs(v0) * 2.0 / 6.0;
   size_t stop_row = 0;
@@ -144,6 +144,11 @@ TEST(MassWithStopAndFriction, SlidingMassStopsAtTheAnalyticTimeAndStaysStuck) {
 }
 
 TEST(MassWithStopAndFriction, BackwardSlidingIsTheMirrorImage) { expect_coast_to_rest(-3.0); }
+
+// The mode follows the solved initial velocity, not the start guess v = 0.
+TEST(MassWithStopAndFriction, InitialEquationForTheVelocityStartsItSliding) {
+  expect_coast_to_rest(3.0, "friction_coast_initial");
+}
 
 TEST(MassWithStopAndFriction, HitsTheStopInelasticallyAndLeavesItWhenPulledBack) {
   // v0 = 3 m/s, a = -1 m/s2; the right end (s + L/2) reaches smax = 1 m at
