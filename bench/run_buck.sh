@@ -4,7 +4,9 @@
 # (10 kHz PWM: about 20 000 events).
 #
 # Usage: bash bench/run_buck.sh [--runs K]     (best of K runs, default 2)
-# Environment: CAUSEWAY=path of the CLI (default build/causeway).
+# Environment: CAUSEWAY=path of the CLI (default build/causeway);
+# CAUSEWAY_BEFORE=path of another build (say, of the previous commit) to time
+# in the same run (101 us interval), for a before/after ratio on one machine load.
 #
 # causeway runs twice per round: with the netlist's 101 us output interval
 # (the one whose CSV gives the average; 101 us = one period + 1 us, so the
@@ -61,6 +63,12 @@ csv_average() {
   awk -F, 'NR > 1 && $1 >= 0.99 - 1e-12 { s += $2; n++ } END { if (n) printf "%.6f", s / n }' "$1"
 }
 
+causeway_before=${CAUSEWAY_BEFORE:-}
+if [[ -n $causeway_before && ! -x $causeway_before ]]; then
+  echo "CAUSEWAY_BEFORE: not an executable ($causeway_before)" >&2
+  exit 2
+fi
+
 causeway_status=ok
 if [[ ! -x $causeway ]]; then
   echo "causeway: not built ($causeway)" >&2
@@ -97,10 +105,32 @@ for ((run = 1; run <= runs; ++run)); do
       [[ $variant == avg ]] && keep "cw,avg" "$(csv_average "$csv")"
     done
   fi
+
+  if [[ -n $causeway_before ]]; then
+    echo "run $run: causeway before ($causeway_before)" >&2
+    log=$scratch/before.log
+    csv=$scratch/before.csv
+    if wall=$(timed "$log" "$causeway_before" simulate "$netlist" -o "$csv" --stats -q); then
+      keep_min "before,wall" "$wall"
+      keep_min "before,integrate" "$(value "$log" integrate_seconds)"
+      keep "before,events" "$(value "$log" events)"
+      keep "before,rows" "$(value "$log" rows)"
+      keep "before,avg" "$(csv_average "$csv")"
+    else
+      echo "causeway before failed; its output:" >&2; tail -20 "$log" >&2
+    fi
+  fi
 done
 
-eps() {  # events per second of integration
-  local e i; e=$(get "cw-$1,events"); i=$(get "cw-$1,integrate")
+per_event() {  # microseconds of integration per event
+  local e i; e=$(get "$1,events"); i=$(get "$1,integrate")
+  if [[ -z $e || -z $i ]]; then echo "–"; return; fi
+  awk -v e="$e" -v i="$i" 'BEGIN { printf "%.0f", 1e6 * i / e }'
+}
+
+eps() { eps_of "cw-$1"; }
+eps_of() {  # events per second of integration
+  local e i; e=$(get "$1,events"); i=$(get "$1,integrate")
   if [[ -z $e || -z $i ]]; then echo "–"; return; fi
   awk -v e="$e" -v i="$i" 'BEGIN { printf "%.0f", e / i }'
 }
@@ -121,6 +151,11 @@ report() {
     [[ $variant == coarse ]] && label="causeway, interval 1 ms"
     echo "| $label | $(get "cw-$variant,rows") | $(seconds "$(get "cw-$variant,wall")" "$causeway_status") | $(seconds "$(get "cw-$variant,integrate")" "$causeway_status") | $(ratio "$(get "cw-$variant,wall")" "$(get spice,wall)") | $(ratio "$(get "cw-$variant,integrate")" "$(get spice,analysis)") | $(get "cw-$variant,events") | $(eps "$variant") |"
   done
+  if [[ -n $causeway_before ]]; then
+    echo "| causeway before (\`CAUSEWAY_BEFORE\`), interval 101 us | $(get before,rows) | $(seconds "$(get before,wall)") | $(seconds "$(get before,integrate)") | $(ratio "$(get before,wall)" "$(get spice,wall)") | $(ratio "$(get before,integrate)" "$(get spice,analysis)") | $(get before,events) | $(eps_of before) |"
+    echo
+    echo "This build against \`CAUSEWAY_BEFORE\` in the same run (101 us interval): integration $(ratio "$(get cw-avg,integrate)" "$(get before,integrate)"), wall $(ratio "$(get cw-avg,wall)" "$(get before,wall)"); $(per_event before) us per event before, $(per_event cw-avg) us after. Average output before: $(get before,avg) V."
+  fi
   echo
   local a_cw a_sp
   a_cw=$(get cw,avg); a_sp=$(get spice,avg)

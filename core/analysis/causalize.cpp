@@ -10,6 +10,7 @@
 #include "core/structure/matching.hpp"
 #include "core/symbolic/analysis.hpp"
 #include "core/symbolic/differentiate.hpp"
+#include "core/symbolic/traversal.hpp"
 
 namespace causeway::analysis {
 
@@ -23,9 +24,13 @@ namespace {
 bool safe_divisor(const WorkingSystem& system, const Expr& coefficient) {
   // Only parameters: a discrete symbol (a relation's value) may switch the
   // coefficient to zero at an event.
-  for (SymbolId s : symbolic::symbols_of(coefficient))
-    if (!system.parameter_values.count(s)) return false;
-  if (symbolic::contains_op(coefficient, symbolic::Op::Time)) return false;
+  if (coefficient.is_constant()) return std::isfinite(coefficient.value()) && std::abs(coefficient.value()) > 1e-300;
+  bool parameters_only = true;
+  symbolic::for_each_node(coefficient, [&](const Expr& n) {
+    parameters_only = n.is_symbol() ? system.parameter_values.contains(n.symbol_id()) : n.op() != symbolic::Op::Time;
+    return parameters_only;
+  });
+  if (!parameters_only) return false;
   double value = system.value_of_parameters(coefficient);
   return std::isfinite(value) && std::abs(value) > 1e-300;
 }

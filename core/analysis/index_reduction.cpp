@@ -82,8 +82,8 @@ IndexReductionResult reduce_index(WorkingSystem& system) {
   // Numeric Jacobian at the start values, for well-conditioned pivots.
   auto start_value = [&](symbolic::SymbolId s) {
     if (int v = system.find(s); v >= 0) return system.variables[v].start;
-    auto it = system.parameter_values.find(s);
-    return it == system.parameter_values.end() ? 0.0 : it->second;
+    const double* value = system.parameter_values.find(s);
+    return value ? *value : 0.0;
   };
   auto jacobian = [&](const std::vector<int>& equations, const std::vector<int>& variables) {
     std::vector<double> values(equations.size() * variables.size(), 0.0);

@@ -7,6 +7,7 @@
 #include "core/symbolic/analysis.hpp"
 #include "core/symbolic/differentiate.hpp"
 #include "core/symbolic/print.hpp"
+#include "core/symbolic/traversal.hpp"
 
 namespace causeway::analysis {
 
@@ -31,8 +32,11 @@ int WorkingSystem::derivative_of(int v) {
 
 std::vector<int> WorkingSystem::incidence(const Expr& e) const {
   std::vector<int> result;
-  for (symbolic::SymbolId s : symbolic::symbols_of(e))
-    if (int k = find(s); k >= 0) result.push_back(k);
+  symbolic::for_each_node(e, [&](const Expr& n) {
+    if (n.is_symbol())
+      if (int k = find(n.symbol_id()); k >= 0) result.push_back(k);
+    return true;
+  });
   std::sort(result.begin(), result.end());
   result.erase(std::unique(result.begin(), result.end()), result.end());
   return result;
@@ -40,10 +44,9 @@ std::vector<int> WorkingSystem::incidence(const Expr& e) const {
 
 double WorkingSystem::value_of_parameters(const Expr& e) const {
   return symbolic::evaluate(e, [&](symbolic::SymbolId s) {
-    auto it = parameter_values.find(s);
-    if (it == parameter_values.end())
-      throw ModelError("'" + symbolic::symbol_name(s) + "' is not a parameter here");
-    return it->second;
+    const double* value = parameter_values.find(s);
+    if (!value) throw ModelError("'" + symbolic::symbol_name(s) + "' is not a parameter here");
+    return *value;
   });
 }
 
@@ -63,6 +66,9 @@ Expr replace_derivatives(WorkingSystem& system, const Expr& e) {
 WorkingSystem make_working_system(const flatten::FlatSystem& flat) {
   WorkingSystem system;
   for (const auto& p : flat.parameters) system.parameter_values[p.symbol] = p.value;
+  // Room for a derivative of every variable, as a state's is made below.
+  system.variables.reserve(2 * flat.variables.size());
+  system.equations.reserve(flat.equations.size());
   for (const auto& v : flat.variables) {
     WorkVariable w;
     w.symbol = v.symbol;

@@ -38,7 +38,7 @@ struct WorkingSystem {
   std::vector<WorkVariable> variables;
   std::vector<WorkEquation> equations;
   symbolic::SymbolMap<int> index;  // variable symbol → index
-  std::unordered_map<symbolic::SymbolId, double> parameter_values;
+  symbolic::SymbolMap<double> parameter_values;
   std::vector<flatten::FlatEquation> sources;  // what WorkEquation::origin points at
 
   int find(symbolic::SymbolId s) const {

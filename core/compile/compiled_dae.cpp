@@ -13,9 +13,11 @@ bool all_finite(const double* values, std::size_t count) {
   return true;
 }
 
-CompiledDae::CompiledDae(const analysis::DaeForm& form, EventProgram* events)
+CompiledDae::CompiledDae(const analysis::DaeForm& form, EventProgram* events,
+                         const ResidualGradients* gradients)
     : form_(form), events_(events && !events->empty() ? events : nullptr), layout_(form) {
   std::vector<Expr> residuals;
+  residuals.reserve(form.residuals.size());
   for (const auto& r : form.residuals) residuals.push_back(r.expr);
   TapeBuilder builder = layout_.builder();
   residual_tape_ = builder.build(residuals);
@@ -23,11 +25,12 @@ CompiledDae::CompiledDae(const analysis::DaeForm& form, EventProgram* events)
   // Iteration matrix column j: dF/dy_j + cj * dF/dy'_j.
   symbolic::SymbolId cj = symbolic::new_symbol("cj");
   std::vector<ColumnSymbol> columns;
+  columns.reserve(2 * form.slots.size());
   for (int k = 0; k < size(); ++k) {
     columns.push_back({form.slots[k].symbol, k, 1.0});
     if (form.slots[k].differential) columns.push_back({form.slots[k].derivative, k, Expr::symbol(cj)});
   }
-  SymbolicJacobian jacobian = symbolic_jacobian(residuals, size(), columns);
+  SymbolicJacobian jacobian = symbolic_jacobian(residuals, size(), columns, gradients);
   jacobian_pattern_ = jacobian.pattern;
   auto inputs_with_cj = layout_.index;
   inputs_with_cj[cj] = layout_.cj();
@@ -75,6 +78,7 @@ void CompiledDae::load(double t, const double* y, const double* yp, std::vector<
 
 bool CompiledDae::residual(double t, const double* y, const double* yp, double* r) {
   load(t, y, yp, residual_memory_);
+  if (events_) events_->write_delayed_values(t, residual_memory_.data());
   residual_tape_.run(residual_memory_.data());
   const auto& outputs = residual_tape_.outputs();
   for (std::size_t k = 0; k < outputs.size(); ++k) r[k] = residual_memory_[outputs[k]];
@@ -83,6 +87,7 @@ bool CompiledDae::residual(double t, const double* y, const double* yp, double* 
 
 bool CompiledDae::jacobian(double t, const double* y, const double* yp, double cj, double* values) {
   load(t, y, yp, jacobian_memory_);
+  if (events_) events_->write_delayed_values(t, jacobian_memory_.data());
   jacobian_memory_[layout_.cj()] = cj;
   jacobian_tape_.run(jacobian_memory_.data());
   const auto& outputs = jacobian_tape_.outputs();

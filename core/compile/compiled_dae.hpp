@@ -13,8 +13,10 @@ namespace causeway::compile {
 class CompiledDae : public solve::DaeProblem {
  public:
   // `events`: the model's discrete part (may be null for a continuous model);
-  // it must outlive this object.
-  explicit CompiledDae(const analysis::DaeForm& form, EventProgram* events = nullptr);
+  // it must outlive this object. `gradients` (optional): those of
+  // form.residuals, when already computed (ResidualGradients).
+  explicit CompiledDae(const analysis::DaeForm& form, EventProgram* events = nullptr,
+                       const ResidualGradients* gradients = nullptr);
 
   int size() const override { return static_cast<int>(form_.slots.size()); }
   bool residual(double t, const double* y, const double* yp, double* r) override;

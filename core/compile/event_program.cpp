@@ -82,10 +82,10 @@ EventProgram::EventProgram(const analysis::DaeForm& form) : form_(form), layout_
   g_.assign(g.size(), 0.0);
 
   for (const auto& s : h.samples) {
-    sample_start_.push_back(parameter_value(s.start));
+    double start = parameter_value(s.start);
     double period = parameter_value(s.period);
     if (!(period > 0)) throw ModelError("sample() needs a positive period, got " + std::to_string(period));
-    sample_period_.push_back(period);
+    sample_times_.emplace_back(start, period);
   }
 
   // Everything a round of the event iteration evaluates, in one tape.
@@ -145,6 +145,23 @@ EventProgram::EventProgram(const analysis::DaeForm& form) : form_(form), layout_
   tables_ = TableClock(h.table_segments, parameter_value);
   for (std::size_t k = 0; k < h.table_segments.size(); ++k)
     values_[segment_offset_ + k] = symbolic::Table1D::kSearch;  // until initialize()
+  delay_offset_ = segment_offset_ + h.table_segments.size();
+  delays_ = DelayLines(form, layout_);
+  if (!delays_.empty()) {
+    delay_memory_ = delays_.tape().fresh_memory();
+    layout_.write_parameters(form, delay_memory_.data());
+  }
+}
+
+void EventProgram::start_delay_history(double t, const double* y, const double* yp) {
+  if (delays_.empty()) return;
+  delays_.clear();
+  run(delays_.tape(), delay_memory_, t, y, yp);
+  delays_.record(t, delay_memory_.data());
+}
+
+void EventProgram::write_delayed_values(double t, double* memory) const {
+  if (!delays_.empty()) delays_.values_at(t, memory + layout_.discrete(static_cast<std::uint32_t>(delay_offset_)));
 }
 
 void EventProgram::run(const Tape& tape, std::vector<double>& memory, double t, const double* y,
@@ -152,6 +169,7 @@ void EventProgram::run(const Tape& tape, std::vector<double>& memory, double t, 
   std::memcpy(memory.data() + layout_.y(0), y, layout_.slots * sizeof(double));
   std::memcpy(memory.data() + layout_.yp(0), yp, layout_.slots * sizeof(double));
   layout_.write_discretes(values_.data(), memory.data());
+  write_delayed_values(t, memory.data());
   memory[layout_.time()] = t;
   tape.run(memory.data());
 }
@@ -160,9 +178,17 @@ void EventProgram::roots(double t, const double* y, const double* yp, double* g)
   run(g_tape_, g_memory_, t, y, yp);
   const auto& out = g_tape_.outputs();
   for (std::size_t k = 0; k < root_conditions_.size(); ++k) g[k] = g_memory_[out[root_conditions_[k]]];
+  if (delays_.empty()) return;
+  g[root_conditions_.size()] = 1.0;  // never crosses
+  run(delays_.tape(), delay_memory_, t, y, yp);
+  delays_.record(t, delay_memory_.data(), record_right_limit_);
+  record_right_limit_ = false;
 }
 
-std::string EventProgram::root_name(int k) const { return describe_condition(root_conditions_[k]); }
+std::string EventProgram::root_name(int k) const {
+  if (k == static_cast<int>(root_conditions_.size())) return "the history clock of delay()";
+  return describe_condition(root_conditions_[k]);
+}
 
 std::string EventProgram::describe_condition(int k) const {
   const auto& c = form_.hybrid.conditions[k];
@@ -179,21 +205,14 @@ double EventProgram::next_time_event(double t) const {
   for (const auto& [condition, at] : time_conditions_)
     if (at > t + margin) next = std::min(next, at);
   next = std::min(next, tables_.next_time(t));
-  for (std::size_t s = 0; s < sample_start_.size(); ++s) {
-    double start = sample_start_[s], period = sample_period_[s];
-    double k = std::max(0.0, std::floor((t - start) / period));
-    for (double instant = start + k * period;; instant = start + (++k) * period)
-      if (instant > t + margin) {
-        next = std::min(next, instant);
-        break;
-      }
-  }
+  next = std::min(next, delays_.next_echo(t, margin));
+  for (const auto& times : sample_times_)
+    next = std::min(next, times.at(times.first_after(t + margin)));
   return next;
 }
 
 bool EventProgram::sample_instant(std::size_t s, double t) const {
-  double k = std::round((t - sample_start_[s]) / sample_period_[s]);
-  return k >= 0 && std::abs(sample_start_[s] + k * sample_period_[s] - t) <= 1e-9 * sample_period_[s];
+  return sample_times_[s].contains(t, 1e-9);
 }
 
 double EventProgram::relation_value(std::size_t condition, double g) const {
@@ -307,7 +326,7 @@ bool EventProgram::iterate(double t, double* y, const double* yp) {
 void EventProgram::settle_when_memory(double t, const double* y, const double* yp) {
   // sample() is true only at its instant: after the event it is false again,
   // and when clauses remember their conditions as they are now.
-  for (std::size_t s = 0; s < sample_start_.size(); ++s) values_[sample_offset_ + s] = 0.0;
+  for (std::size_t s = 0; s < sample_times_.size(); ++s) values_[sample_offset_ + s] = 0.0;
   // What follows from sample() outside when clauses (a trigger y = sample(...))
   // falls back with it, and pre() agrees, so the next instant is an edge again.
   const auto& out = round_tape_.outputs();
@@ -343,7 +362,7 @@ void EventProgram::initialize(double t, double* y, const double* yp) {
   for (std::size_t w = 0; w < whens_.size(); ++w)
     for (std::size_t b = 0; b < whens_[w].size(); ++b)
       when_memory_[w][b] = round_memory_[out[whens_[w][b].condition]] != 0.0;
-  for (std::size_t s = 0; s < sample_start_.size(); ++s)
+  for (std::size_t s = 0; s < sample_times_.size(); ++s)
     values_[sample_offset_ + s] = sample_instant(s, t) ? 1.0 : 0.0;
   for (auto* memory : {&g_memory_, &round_memory_}) (*memory)[layout_.initial_flag()] = 1.0;
   bool settled = iterate(t, y, yp);
@@ -353,6 +372,9 @@ void EventProgram::initialize(double t, double* y, const double* yp) {
 }
 
 void EventProgram::handle_event(double t, double* y, const double* yp, const int* roots_found) {
+  // The step that found this event went past it: its end is not history.
+  delays_.truncate_after(t);
+  record_right_limit_ = true;
   // Left limits for pre() of continuous variables.
   run(round_tape_, round_memory_, t, y, yp);
   const auto& out = round_tape_.outputs();
@@ -360,7 +382,7 @@ void EventProgram::handle_event(double t, double* y, const double* yp, const int
   for (const auto& [pre, of] : discrete_pre_) values_[pre] = values_[of];
   tables_.set(t, values_.data() + segment_offset_);
   update_conditions(t, y, yp, roots_found, false);
-  for (std::size_t s = 0; s < sample_start_.size(); ++s)
+  for (std::size_t s = 0; s < sample_times_.size(); ++s)
     values_[sample_offset_ + s] = sample_instant(s, t) ? 1.0 : 0.0;
   if (!iterate(t, y, yp)) {
     std::string names;

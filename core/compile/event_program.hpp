@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "core/analysis/dae_form.hpp"
+#include "core/compile/delay_lines.hpp"
 #include "core/compile/input_layout.hpp"
 #include "core/compile/table_clock.hpp"
 #include "core/compile/tape.hpp"
+#include "core/solve/uniform_times.hpp"
 
 namespace causeway::compile {
 
@@ -23,10 +25,21 @@ class EventProgram {
   // Current values of the discrete symbols, in HybridSystem::discrete_symbols order.
   const std::vector<double>& values() const { return values_; }
 
-  int root_count() const { return static_cast<int>(root_conditions_.size()); }
+  // The conditions located by root finding, plus one that never crosses when
+  // the model has delay(): IDA evaluates roots after every accepted step,
+  // which is where the delay history is recorded.
+  int root_count() const { return static_cast<int>(root_conditions_.size()) + (delays_.empty() ? 0 : 1); }
   void roots(double t, const double* y, const double* yp, double* g);
   std::string root_name(int k) const;
   double next_time_event(double t) const;
+
+  // delay(): the history starts at the consistent initial values; the
+  // residual reads e(t - T) through delayed_values() into its memory.
+  bool has_delays() const { return !delays_.empty(); }
+  double shortest_delay() const { return delays_.shortest_delay(); }
+  void start_delay_history(double t, const double* y, const double* yp);
+  // Writes the delayed values at t into a tape memory of this layout.
+  void write_delayed_values(double t, double* memory) const;
 
   // Discrete values at the start (initial() true): start values, relations
   // from (y, yp), when clauses with initial() fire.
@@ -66,7 +79,11 @@ class EventProgram {
   std::vector<bool> continuous_condition_;  // g depends on y, y' or time
   std::vector<int> root_conditions_;        // conditions located by root finding
   std::vector<std::pair<std::size_t, double>> time_conditions_;  // condition, the time it changes
-  std::vector<double> sample_start_, sample_period_;
+  std::vector<solve::UniformTimes> sample_times_;  // start + k*period, from k (solve/uniform_times.hpp)
+  DelayLines delays_;               // the histories of delay()
+  std::vector<double> delay_memory_;
+  std::size_t delay_offset_ = 0;     // their values in values_
+  bool record_right_limit_ = false;  // the next recorded point follows an event
   TableClock tables_;            // the breakpoints of tables over time
   std::size_t segment_offset_ = 0;  // their held segments in values_
 

@@ -2,16 +2,21 @@
 
 #include "core/common/error.hpp"
 #include "core/compile/compiled_dae.hpp"
+#include "core/compile/output_evaluator.hpp"
+#include "core/symbolic/analysis.hpp"
 #include "core/compile/sparse_jacobian.hpp"
 
 namespace causeway::compile {
 
 using symbolic::Expr;
 
-InitialProblem::InitialProblem(const analysis::DaeForm& form, double start_time)
+InitialProblem::InitialProblem(const analysis::DaeForm& form, double start_time,
+                               const ResidualGradients* gradients)
     : form_(form), layout_(form) {
   std::vector<ColumnSymbol> columns;
   const int n = static_cast<int>(form.slots.size());
+  columns.reserve(2 * form.slots.size());
+  unknown_inputs_.reserve(2 * form.slots.size());
   for (int k = 0; k < n; ++k) {
     columns.push_back({form.slots[k].symbol, static_cast<int>(unknown_inputs_.size()), 1.0});
     unknown_inputs_.push_back(layout_.y(k));
@@ -22,14 +27,22 @@ InitialProblem::InitialProblem(const analysis::DaeForm& form, double start_time)
     unknown_inputs_.push_back(layout_.yp(k));
   }
   std::vector<Expr> residuals;
+  residuals.reserve(form.residuals.size() + form.initial_conditions.size());
   for (const auto& r : form.residuals) residuals.push_back(r.expr);
   for (const auto& c : form.initial_conditions) residuals.push_back(c.residual);
+  // At the start delay(e, T) is e itself (Modelica: e(t0) before t0 + T).
+  if (!form.hybrid.delays.empty()) {
+    VariableExpressions expressions(form);
+    symbolic::SymbolMap<Expr> delayed;
+    for (const auto& d : form.hybrid.delays) delayed[d.symbol] = expressions.in_slots(d.expression);
+    for (auto& r : residuals) r = symbolic::substitute(r, delayed);
+  }
 
   if (residuals.size() != unknown_inputs_.size())
     internal_error("initial system is not square after adding initial conditions");
   TapeBuilder builder = layout_.builder();
   residual_tape_ = builder.build(residuals);
-  SymbolicJacobian jacobian = symbolic_jacobian(residuals, size(), columns);
+  SymbolicJacobian jacobian = symbolic_jacobian(residuals, size(), columns, gradients);
   pattern_ = jacobian.pattern;
   jacobian_tape_ = builder.build(jacobian.entries);
   for (auto* memory : {&residual_memory_, &jacobian_memory_}) {

@@ -4,6 +4,7 @@
 //   F(t0, y, y') = 0  and the initial conditions, with initial() true.
 #include "core/analysis/dae_form.hpp"
 #include "core/compile/input_layout.hpp"
+#include "core/compile/sparse_jacobian.hpp"
 #include "core/compile/tape.hpp"
 #include "core/solve/dae_problem.hpp"
 
@@ -11,7 +12,9 @@ namespace causeway::compile {
 
 class InitialProblem : public solve::NonlinearProblem {
  public:
-  InitialProblem(const analysis::DaeForm& form, double start_time);
+  // `gradients` (optional): those of form.residuals, when already computed.
+  InitialProblem(const analysis::DaeForm& form, double start_time,
+                 const ResidualGradients* gradients = nullptr);
 
   int size() const override { return static_cast<int>(unknown_inputs_.size()); }
   bool residual(const double* x, double* r) override;

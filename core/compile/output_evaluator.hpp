@@ -1,6 +1,7 @@
 #pragma once
 // Values of any model variable from IDA's (t, y, y'): slots directly,
 // eliminated variables through their assignments, aliases through theirs.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ class OutputEvaluator {
   void evaluate(double t, const double* y, const double* yp, double* values);
   // The discrete values outputs are computed with (owned by the event program).
   void bind_discrete_values(const std::vector<double>* values) { discrete_ = values; }
+  // Writes the values of delay() at t into a tape memory (EventProgram::write_delayed_values).
+  void bind_delayed_values(std::function<void(double, double*)> write) { write_delayed_ = std::move(write); }
   std::size_t size() const { return tape_.outputs().size(); }
 
  private:
@@ -24,6 +27,7 @@ class OutputEvaluator {
   Tape tape_;
   std::vector<double> memory_;
   const std::vector<double>* discrete_ = nullptr;
+  std::function<void(double, double*)> write_delayed_;
 };
 
 // The expression of variable `symbol` in terms of tape inputs (slots,
@@ -36,7 +40,16 @@ class VariableExpressions {
   symbolic::Expr in_slots(const symbolic::Expr& e) const;
 
  private:
-  symbolic::SymbolMap<symbolic::Expr> replacement_;
+  // An alias is put in terms of slots when first asked for: a model of 1e5
+  // cells has 1e5 aliases, and a run asks for a few. Alias k is its value
+  // with the assignments and the aliases before it substituted.
+  void resolve(std::uint32_t alias) const;
+
+  mutable symbolic::SymbolMap<symbolic::Expr> replacement_;  // assignments, resolved aliases
+  symbolic::SymbolMap<std::uint32_t> alias_index_;           // alias symbol → k
+  std::vector<symbolic::SymbolId> alias_symbols_;
+  std::vector<symbolic::Expr> alias_values_;  // as in the DaeForm
+  mutable std::vector<bool> resolved_;
 };
 
 }  // namespace causeway::compile

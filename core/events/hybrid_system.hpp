@@ -80,6 +80,16 @@ struct TableSegment {
   bool discontinuities_only = false;  // TimeEvents::AtDiscontinuities
 };
 
+// delay(e, T): the value of e at time - T, from the recorded history of e
+// (compile/delay_lines.hpp); a discrete-like input of the equations.
+struct Delay {
+  symbolic::SymbolId symbol = 0;
+  symbolic::Expr expression;  // e
+  symbolic::Expr time;        // T, over parameters
+  std::string origin;
+  SourceLocation where;
+};
+
 struct HybridSystem {
   std::vector<Condition> conditions;
   std::vector<Sample> samples;
@@ -88,13 +98,14 @@ struct HybridSystem {
   std::vector<DiscreteEquation> equations;
   std::vector<WhenBlock> whens;
   std::vector<TableSegment> table_segments;
+  std::vector<Delay> delays;
 
   bool empty() const {
     return conditions.empty() && samples.empty() && variables.empty() && whens.empty() &&
-           table_segments.empty();
+           table_segments.empty() && delays.empty();
   }
   // Every symbol whose value the event logic owns: conditions, samples,
-  // discrete variables, pre values, table segments — the tapes read them as inputs.
+  // discrete variables, pre values, table segments, delayed values — the tapes read them as inputs.
   std::vector<symbolic::SymbolId> discrete_symbols() const;
 };
 

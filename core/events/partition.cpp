@@ -23,6 +23,7 @@ std::vector<SymbolId> HybridSystem::discrete_symbols() const {
   for (const auto& v : variables) symbols.push_back(v.symbol);
   for (const auto& p : pre_values) symbols.push_back(p.symbol);
   for (const auto& t : table_segments) symbols.push_back(t.symbol);
+  for (const auto& d : delays) symbols.push_back(d.symbol);
   return symbols;
 }
 
@@ -39,7 +40,7 @@ bool has_hybrid_operators(const Expr& e) {
   bool found = false;
   symbolic::for_each_node(e, [&](const Expr& n) {
     found = symbolic::is_relation(n.op()) || n.op() == Op::Pre || n.op() == Op::Edge ||
-            n.op() == Op::Change || n.op() == Op::Sample || is_timed_table(n);
+            n.op() == Op::Change || n.op() == Op::Sample || n.op() == Op::Delay || is_timed_table(n);
     return !found;
   });
   return found;
@@ -96,6 +97,9 @@ class Rewriter {
       case Op::Sample:
         result = sample(e);
         break;
+      case Op::Delay:
+        result = delayed(visit(e.arg(0), inside_no_event), e.arg(1));
+        break;
       case Op::Table1D:
         if (is_timed_table(e)) {
           result = held_segment(e);
@@ -147,6 +151,22 @@ class Rewriter {
                                   symbolic::table_order(e.value()));
   }
 
+  Expr delayed(const Expr& e, const Expr& T) {
+    for (SymbolId s : symbolic::symbols_of(T))
+      if (!parameters_.contains(s))
+        throw ModelError("the delay time of delay(" + symbolic::to_modelica(e) + ", " + symbolic::to_modelica(T) +
+                             ") must be a parameter expression ('" + symbolic::symbol_name(s) + "' is not a parameter)",
+                         *where_, *origin_);
+    if (symbolic::contains_op(T, Op::Time))
+      throw ModelError("the delay time of delay(...) must not depend on time", *where_, *origin_);
+    auto key = std::make_pair(e.node(), T.node());
+    if (auto it = delays_.find(key); it != delays_.end()) return Expr::symbol(it->second);
+    SymbolId s = symbolic::new_symbol("delay(" + symbolic::to_modelica(e) + ", " + symbolic::to_modelica(T) + ")");
+    delays_.emplace(key, s);
+    hybrid_.delays.push_back({s, e, T, *origin_, *where_});
+    return Expr::symbol(s);
+  }
+
   Expr sample(const Expr& e) {
     auto it = samples_.find(e.node());
     if (it != samples_.end()) return Expr::symbol(it->second);
@@ -161,6 +181,7 @@ class Rewriter {
   std::unordered_map<const symbolic::Node*, SymbolId> conditions_, samples_;
   std::unordered_map<SymbolId, SymbolId> pre_symbols_;
   std::map<std::pair<SymbolId, const symbolic::Node*>, SymbolId> segments_;
+  std::map<std::pair<const symbolic::Node*, const symbolic::Node*>, SymbolId> delays_;
   symbolic::SymbolMap<char> parameters_;
   const std::string* origin_ = nullptr;
   const SourceLocation* where_ = nullptr;

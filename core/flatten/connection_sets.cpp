@@ -1,6 +1,6 @@
 #include "core/flatten/connection_sets.hpp"
 
-#include <map>
+#include <unordered_map>
 #include <numeric>
 
 #include "core/common/error.hpp"
@@ -40,8 +40,9 @@ std::string element_name(const Element& e) { return e.connector->path(); }
 // A balanced sum, so that 1e5 flows do not make a 1e5-deep expression.
 Expr balanced_sum(std::vector<Expr> terms) {
   if (terms.empty()) return 0.0;
+  std::vector<Expr> next;
   while (terms.size() > 1) {
-    std::vector<Expr> next;
+    next.clear();
     for (std::size_t k = 0; k + 1 < terms.size(); k += 2) next.push_back(terms[k] + terms[k + 1]);
     if (terms.size() % 2) next.push_back(terms.back());
     terms.swap(next);
@@ -77,22 +78,26 @@ void check_compatible(const Element& a, const Element& b, const SourceLocation& 
 void set_equations(const std::vector<Element>& set, const SourceLocation& where,
                    std::vector<FlatEquation>& out) {
   Component* first = set.front().connector;
+  if (first->variables().empty()) return;
+  // Named briefly: a ground set may hold 1e5 connectors.
+  std::string set_text;
+  constexpr std::size_t kNamed = 4;
+  for (std::size_t k = 0; k < set.size() && k < kNamed; ++k)
+    set_text += (k ? ", " : "") + element_name(set[k]);
+  if (set.size() > kNamed) set_text += ", ... (" + std::to_string(set.size()) + " connectors)";
+  std::vector<std::pair<const Variable*, const Element*>> members;
+  members.reserve(set.size());
   for (const auto& variable : first->variables()) {
     const std::string& name = variable->name;
-    std::vector<std::pair<const Variable*, const Element*>> members;
+    members.clear();
     for (const Element& e : set) {
       Variable* v = e.connector->find_variable(name);
       if (!v) internal_error("compatible connectors differ in variables");
       members.emplace_back(v, &e);
     }
-    // Named briefly: a ground set may hold 1e5 connectors.
-    std::string set_text;
-    constexpr std::size_t kNamed = 4;
-    for (std::size_t k = 0; k < set.size() && k < kNamed; ++k)
-      set_text += (k ? ", " : "") + element_name(set[k]);
-    if (set.size() > kNamed) set_text += ", ... (" + std::to_string(set.size()) + " connectors)";
     if (variable->role == ConnectorRole::Flow) {
       std::vector<Expr> terms;
+      terms.reserve(members.size());
       for (auto& [v, e] : members) terms.push_back(e->outside ? -v->expr() : v->expr());
       out.push_back({balanced_sum(terms), 0.0, "connection", where,
                      "flows of {" + set_text + "} sum to zero"});
@@ -120,14 +125,26 @@ void set_equations(const std::vector<Element>& set, const SourceLocation& where,
       for (std::size_t k = 0; k < members.size(); ++k)
         if ((members[k].first->role == ConnectorRole::Output) != members[k].second->outside) driver = k;
     const Variable* reference = members[driver].first;
+    const std::string equal_text = "potentials of {" + set_text + "} are equal";
     for (std::size_t k = 0; k < members.size(); ++k) {
       if (k == driver || members[k].first == reference) continue;
       Expr member = members[k].first->expr();
       out.push_back({signal ? member : reference->expr(), signal ? reference->expr() : member,
-                     "connection", where, "potentials of {" + set_text + "} are equal"});
+                     "connection", where, equal_text});
     }
   }
 }
+
+struct ElementKey {
+  Component* connector;
+  bool outside;
+  bool operator==(const ElementKey&) const = default;
+};
+struct ElementKeyHash {
+  std::size_t operator()(const ElementKey& k) const {
+    return std::hash<const void*>()(k.connector) * 2 + (k.outside ? 1 : 0);
+  }
+};
 
 }  // namespace
 
@@ -136,16 +153,17 @@ void connection_equations(Component& root, std::vector<FlatEquation>& equations)
   collect_scopes(root, scopes, connectors);
 
   // Element ids: each connector has an inside id and, lazily, an outside id.
-  std::map<std::pair<Component*, bool>, int> ids;
+  std::unordered_map<ElementKey, int, ElementKeyHash> ids;
+  ids.reserve(connectors.size());
   std::vector<Element> elements;
-  std::vector<SourceLocation> first_mention;
+  std::vector<const SourceLocation*> first_mention;
   UnionFind sets;
   auto id_of = [&](Component* c, bool outside, const SourceLocation& where) {
-    auto [it, added] = ids.emplace(std::make_pair(c, outside), 0);
+    auto [it, added] = ids.emplace(ElementKey{c, outside}, 0);
     if (added) {
       it->second = sets.add();
       elements.push_back({c, outside});
-      first_mention.push_back(where);
+      first_mention.push_back(&where);
     }
     return it->second;
   };
@@ -167,17 +185,30 @@ void connection_equations(Component& root, std::vector<FlatEquation>& equations)
     }
   }
 
-  std::map<int, std::vector<int>> members;
-  for (int id = 0; id < static_cast<int>(elements.size()); ++id) members[sets.find(id)].push_back(id);
-  for (auto& [root_id, ids_in_set] : members) {
-    std::vector<Element> set;
-    for (int id : ids_in_set) set.push_back(elements[id]);
-    set_equations(set, first_mention[ids_in_set.front()], equations);
+  // The sets in the order of their representatives, members in id order.
+  const int count = static_cast<int>(elements.size());
+  std::vector<int> root_of(count), starts(count + 1, 0);
+  for (int id = 0; id < count; ++id) {
+    root_of[id] = sets.find(id);
+    ++starts[root_of[id] + 1];
+  }
+  for (int r = 0; r < count; ++r) starts[r + 1] += starts[r];
+  std::vector<int> grouped(count);
+  {
+    std::vector<int> next(starts.begin(), starts.end() - 1);
+    for (int id = 0; id < count; ++id) grouped[next[root_of[id]]++] = id;
+  }
+  std::vector<Element> set;
+  for (int r = 0; r < count; ++r) {
+    if (starts[r] == starts[r + 1]) continue;
+    set.clear();
+    for (int k = starts[r]; k < starts[r + 1]; ++k) set.push_back(elements[grouped[k]]);
+    set_equations(set, *first_mention[grouped[starts[r]]], equations);
   }
 
   // Unconnected inside connectors: flows zero; inputs must be driven.
   for (Component* c : connectors) {
-    if (ids.count({c, false})) continue;
+    if (ids.count(ElementKey{c, false})) continue;
     bool owned_by_root = c->parent() == &root;
     for (const auto& v : c->variables()) {
       if (v->role == ConnectorRole::Flow && !owned_by_root) {

@@ -9,12 +9,40 @@
 namespace causeway::flatten {
 namespace {
 
+std::string join(const std::string& prefix, const std::string& name) {
+  if (prefix.empty()) return name;
+  if (name.empty()) return prefix;
+  return prefix + "." + name;
+}
+
 void collect(model::Component& c, FlatSystem& flat) {
-  std::vector<model::Component*> stack{&c};
+  // Sizes first: 1e5 cells make vectors of 1e6 records, which should not be
+  // moved around while they grow.
+  std::size_t parameters = 0, variables = 0;
+  {
+    std::vector<const model::Component*> stack{&c};
+    while (!stack.empty()) {
+      const model::Component* x = stack.back();
+      stack.pop_back();
+      parameters += x->parameters().size();
+      variables += x->variables().size();
+      for (const auto& child : x->children()) stack.push_back(child.get());
+    }
+  }
+  flat.parameters.reserve(flat.parameters.size() + parameters);
+  flat.variables.reserve(flat.variables.size() + variables);
+  // A flat model has as many equations as unknowns, connections included.
+  flat.equations.reserve(flat.equations.size() + variables);
+
+  // Each component with its path, built from its parent's (Component::path()
+  // would walk up to the root for every component).
+  std::vector<std::pair<model::Component*, std::string>> stack;
+  stack.emplace_back(&c, c.path());
+  model::Equations eq;
   while (!stack.empty()) {
-    model::Component* x = stack.back();
+    model::Component* x = stack.back().first;
+    const std::string path = std::move(stack.back().second);
     stack.pop_back();
-    const std::string path = x->path();
     for (const auto& p : x->parameters())
       flat.parameters.push_back({p->symbol, symbolic::symbol_name(p->symbol), p->unit,
                                  p->description, p->binding, 0.0, p->where});
@@ -23,22 +51,26 @@ void collect(model::Component& c, FlatSystem& flat) {
                                 v->fixed, v->nominal, v->state_select, path, v->where,
                                 v->variability == model::Variability::Discrete, v->kind});
     if (!x->is_connector()) {
-      model::Equations eq;
-      x->collect_equations(eq);
+      eq.list().clear();
+      eq.whens().clear();
+      eq.initial().clear();
+      x->collect_equations(eq, path);
       for (auto& e : eq.list())
-        flat.equations.push_back({e.lhs, e.rhs, e.origin, e.where.known() ? e.where : x->where(), e.text});
+        flat.equations.push_back({e.lhs, e.rhs, std::move(e.origin),
+                                  e.where.known() ? std::move(e.where) : x->where(), std::move(e.text)});
       for (auto& w : eq.whens()) {
         if (!w.where.known()) w.where = x->where();
         flat.whens.push_back(std::move(w));
       }
       for (const auto& e : x->initial_equations())
         flat.initial_equations.push_back({e.lhs, e.rhs, path, e.where, e.text});
-      for (const auto& e : eq.initial())
-        flat.initial_equations.push_back({e.lhs, e.rhs, path, e.where.known() ? e.where : x->where(), e.text});
+      for (auto& e : eq.initial())
+        flat.initial_equations.push_back(
+            {e.lhs, e.rhs, path, e.where.known() ? std::move(e.where) : x->where(), std::move(e.text)});
     }
     // Children in declaration order (the stack reverses them).
     for (auto it = x->children().rbegin(); it != x->children().rend(); ++it)
-      stack.push_back(it->get());
+      stack.emplace_back(it->get(), join(path, (*it)->name()));
   }
 }
 

@@ -1,14 +1,14 @@
 #include "core/flatten/parameter_values.hpp"
 
-#include <unordered_map>
 
 #include "core/common/error.hpp"
 #include "core/symbolic/analysis.hpp"
+#include "core/symbolic/symbol_map.hpp"
 
 namespace causeway::flatten {
 
 void evaluate_parameters(std::vector<FlatParameter>& parameters) {
-  std::unordered_map<symbolic::SymbolId, std::size_t> index;
+  symbolic::SymbolMap<std::size_t> index;
   for (std::size_t k = 0; k < parameters.size(); ++k) index[parameters[k].symbol] = k;
   enum class State { Pending, Active, Done };
   std::vector<State> state(parameters.size(), State::Pending);
@@ -23,12 +23,12 @@ void evaluate_parameters(std::vector<FlatParameter>& parameters) {
       std::size_t k = path.back();
       bool waiting = false;
       for (symbolic::SymbolId s : symbolic::symbols_of(parameters[k].binding)) {
-        auto it = index.find(s);
-        if (it == index.end())
+        const std::size_t* found = index.find(s);
+        if (!found)
           throw ModelError("parameter '" + parameters[k].name + "' depends on '" +
                                symbolic::symbol_name(s) + "', which is not a parameter",
                            parameters[k].where);
-        std::size_t d = it->second;
+        std::size_t d = *found;
         if (state[d] == State::Done) continue;
         if (state[d] == State::Active) {
           std::string cycle;
@@ -43,7 +43,7 @@ void evaluate_parameters(std::vector<FlatParameter>& parameters) {
       }
       if (waiting) continue;
       parameters[k].value = symbolic::evaluate(parameters[k].binding, [&](symbolic::SymbolId s) {
-        return parameters[index.at(s)].value;
+        return parameters[*index.find(s)].value;
       });
       state[k] = State::Done;
       path.pop_back();

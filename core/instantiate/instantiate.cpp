@@ -1,10 +1,14 @@
 #include "core/instantiate/instantiate.hpp"
 
+#include <array>
 #include <cmath>
+#include <deque>
 #include <functional>
 #include <cctype>
 #include <map>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/common/error.hpp"
 #include "core/instantiate/scope.hpp"
@@ -55,11 +59,21 @@ class Instantiator {
   void build_model(const ModelDecl& decl, Component& target, const TypeScope& types, bool top_level,
                    const std::function<void(Component&)>* apply_parameter_modifiers) {
     Scope self(target, parameters_);
+    auto is_string = [](const netlist::ParameterDecl& p) { return p.type && p.type->value == "String"; };
+    auto structural = [&](const netlist::ParameterDecl& p) {
+      return p.value.kind == ValueSyntax::Kind::List || is_string(p);
+    };
     for (const auto& p : decl.parameters) {
       if (p.value.kind == ValueSyntax::Kind::List) {  // a vector or matrix parameter
         auto& array = target.add_array(p.name.value, p.unit, p.description);
         assign_array(array, p.value, self);
         array.where = p.name.where;
+        continue;
+      }
+      if (is_string(p)) {  // a file name, a table name: text, taken as written
+        auto& text = target.add_string(p.name.value, p.value.text, p.description);
+        text.where = p.value.where.known() ? p.value.where : p.name.where;
+        if (top_level) bind_string_override(text);
         continue;
       }
       auto& parameter = target.add_parameter(p.name.value, p.unit, Expr(0.0), p.description);
@@ -69,7 +83,7 @@ class Instantiator {
       parameters_.add(parameter);
     }
     for (const auto& p : decl.parameters) {
-      if (p.value.kind == ValueSyntax::Kind::List) continue;
+      if (structural(p)) continue;
       model::Parameter& parameter = *target.find_parameter(p.name.value);
       if (top_level && bind_override(parameter, p.name.value)) continue;
       if (p.value.kind == ValueSyntax::Kind::Null) {
@@ -85,7 +99,7 @@ class Instantiator {
     if (apply_parameter_modifiers) (*apply_parameter_modifiers)(target);
     if (apply_parameter_modifiers && !top_level) configure(target);
     for (const auto& p : decl.parameters) {
-      if (p.value.kind == ValueSyntax::Kind::List) continue;
+      if (structural(p)) continue;
       const model::Parameter& parameter = *target.find_parameter(p.name.value);
       if (parameter.binding.is_constant() && std::isnan(parameter.binding.value()))
         throw ModelError("parameter '" + p.name.value + "' has no value; give one in the netlist" +
@@ -182,7 +196,7 @@ class Instantiator {
 
   std::unique_ptr<Component> create(const netlist::ComponentDecl& decl, const Scope& outer,
                                     const TypeScope& types) {
-    ResolvedType type = resolve_type(decl.type.value, decl.type.where, types);
+    const ResolvedType& type = resolved_type(decl.type.value, decl.type.where, types);
     // Modifiers of parameters apply before a netlist model builds its inner
     // components, so counts inside it see them.
     std::function<void(Component&)> apply = [&](Component& c) { apply_modifiers(decl, c, outer, false); };
@@ -203,6 +217,33 @@ class Instantiator {
       apply_modifiers(decl, *component, outer, true);
     }
     return component;
+  }
+
+  // resolve_type, once per type name written in the netlist and chain of
+  // enclosing models: an array of 1e5 cells names the same types 1e5 times.
+  struct TypeKey {
+    const std::string* name;
+    std::array<const ModelDecl*, 4> models;
+    bool operator==(const TypeKey&) const = default;
+  };
+  struct TypeKeyHash {
+    std::size_t operator()(const TypeKey& k) const {
+      std::size_t h = std::hash<const void*>()(k.name);
+      for (const ModelDecl* m : k.models) h = h * 1000003u ^ std::hash<const void*>()(m);
+      return h;
+    }
+  };
+  const ResolvedType& resolved_type(const std::string& name, const SourceLocation& where, const TypeScope& types) {
+    TypeKey key{&name, {}};
+    std::size_t depth = 0;
+    for (const TypeScope* s = &types; s; s = s->enclosing) {
+      if (depth == key.models.size() || s->imported != &imported_)  // too deep to key
+        return uncached_.emplace_back(resolve_type(name, where, types));
+      key.models[depth++] = s->model;
+    }
+    auto found = types_.find(key);
+    if (found == types_.end()) found = types_.emplace(key, resolve_type(name, where, types)).first;
+    return found->second;
   }
 
   std::unique_ptr<Component> instantiate_netlist_model(const ModelDecl& m, const TypeScope& types,
@@ -241,10 +282,10 @@ class Instantiator {
 
   void add_components(const netlist::ComponentDecl& decl, Component& parent, const Scope& scope,
                       const TypeScope& types) {
-    std::string prefix = parent.path().empty() ? "" : parent.path() + ".";
     try {
       add_components_unchecked(decl, parent, scope, types);
     } catch (const ModelError& error) {
+      std::string prefix = parent.path().empty() ? "" : parent.path() + ".";
       throw error.in_component(prefix + decl.name.value);
     }
   }
@@ -406,6 +447,13 @@ class Instantiator {
     if (auto* s = target->find_string(key)) {
       if (m.value.kind != ValueSyntax::Kind::String && m.value.kind != ValueSyntax::Kind::Number)
         throw ModelError("'" + key + "' is a String: give a text", m.value.where, c.path());
+      // The name of a String parameter in scope stands for its text (and a
+      // file name in it stays relative to where that parameter was given).
+      if (const model::StringParameter* named = string_in_scope(outer.component(), m.value.text)) {
+        s->value = named->value;
+        s->where = named->where;
+        return;
+      }
       s->value = m.value.text;
       s->where = m.value.where;
       return;
@@ -526,6 +574,27 @@ class Instantiator {
     expand(0, scope);
   }
 
+  // A String parameter named `text` in `scope` or an enclosing component.
+  static const model::StringParameter* string_in_scope(Component& scope, const std::string& text) {
+    bool identifier = !text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_');
+    for (char ch : text) identifier = identifier && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_');
+    if (!identifier) return nullptr;
+    for (Component* c = &scope; c; c = c->parent())
+      if (const model::StringParameter* s = c->find_string(text)) return s;
+    return nullptr;
+  }
+
+  // --set NAME=TEXT of a top-level String parameter: taken as written, a file
+  // name relative to the current folder.
+  void bind_string_override(model::StringParameter& s) {
+    for (std::size_t k = 0; k < overrides_.size(); ++k) {
+      if (overrides_[k].name != s.name) continue;
+      s.value = overrides_[k].value;
+      s.where = {};
+      used_[k] = true;
+    }
+  }
+
   bool bind_override(model::Parameter& p, const std::string& name) {
     for (std::size_t k = 0; k < overrides_.size(); ++k) {
       if (overrides_[k].name != name) continue;
@@ -614,7 +683,9 @@ class Instantiator {
   std::vector<bool> used_;
   ParameterTable parameters_;
   std::map<std::pair<const ValueSyntax*, std::string>, netlist::ExprNodePtr> parsed_;
-  std::set<const Component*> configured_;
+  std::unordered_set<const Component*> configured_;
+  std::unordered_map<TypeKey, ResolvedType, TypeKeyHash> types_;
+  std::deque<ResolvedType> uncached_;
 };
 
 }  // namespace

@@ -8,11 +8,6 @@ namespace causeway::instantiate {
 
 using symbolic::Expr;
 
-model::Parameter* ParameterTable::find(symbolic::SymbolId s) const {
-  auto it = by_symbol_.find(s);
-  return it == by_symbol_.end() ? nullptr : it->second;
-}
-
 double ParameterTable::value(const model::Parameter& p) const {
   // Bindings chain through parameters only; a depth guard catches cycles.
   struct Evaluator {

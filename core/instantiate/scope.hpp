@@ -9,6 +9,7 @@
 #include "core/model/component.hpp"
 #include "core/netlist/expression_syntax.hpp"
 #include "core/symbolic/expr.hpp"
+#include "core/symbolic/symbol_map.hpp"
 
 namespace causeway::instantiate {
 
@@ -17,14 +18,17 @@ namespace causeway::instantiate {
 class ParameterTable {
  public:
   void add(model::Parameter& p) { by_symbol_[p.symbol] = &p; }
-  model::Parameter* find(symbolic::SymbolId s) const;
+  model::Parameter* find(symbolic::SymbolId s) const {
+    model::Parameter* const* p = by_symbol_.find(s);
+    return p ? *p : nullptr;
+  }
   // The binding evaluated through other parameters' bindings.
   double value(const model::Parameter& p) const;
   // An expression over parameters, evaluated the same way.
   double evaluate(const symbolic::Expr& e, const SourceLocation& where = {}) const;
 
  private:
-  std::unordered_map<symbolic::SymbolId, model::Parameter*> by_symbol_;
+  symbolic::SymbolMap<model::Parameter*> by_symbol_;
 };
 
 class Scope {

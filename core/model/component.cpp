@@ -47,15 +47,32 @@ Variable* Component::find_variable(const std::string& name) {
 }
 
 Component* Component::find_child(const std::string& name) {
-  auto it = child_index_.find(name);
-  return it == child_index_.end() ? nullptr : it->second;
+  if (!child_index_.empty()) {
+    auto it = child_index_.find(name);
+    return it == child_index_.end() ? nullptr : it->second;
+  }
+  for (const auto& c : children_)
+    if (c->name_ == name) return c.get();
+  for (const auto& [exposed, inner] : exposed_)
+    if (exposed == name) return inner;
+  return nullptr;
+}
+
+void Component::index_child(const std::string& name, Component* child) {
+  if (!child_index_.empty()) {
+    child_index_.emplace(name, child);
+    return;
+  }
+  if (children_.size() + exposed_.size() <= kIndexedChildren) return;
+  for (const auto& c : children_) child_index_.emplace(c->name_, c.get());
+  for (const auto& [exposed, inner] : exposed_) child_index_.emplace(exposed, inner);
 }
 
 void Component::expose_connector(const std::string& name, Component& inner) {
   if (declares(name))
     throw ModelError("'" + name + "' is declared twice", {}, path());
   exposed_.emplace_back(name, &inner);
-  child_index_.emplace(name, &inner);
+  index_child(name, &inner);
 }
 
 std::vector<std::string> Component::member_names() const {
@@ -71,14 +88,14 @@ std::vector<std::string> Component::member_names() const {
 }
 
 Parameter& Component::add_parameter(const std::string& name, const std::string& unit,
-                                    Expr binding, const std::string& description) {
+                                    Expr binding, std::string description) {
   if (declares(name))
     throw ModelError("'" + name + "' is declared twice", {}, path());
   auto p = std::make_unique<Parameter>();
   p->name = name;
   p->symbol = symbolic::new_symbol(name);
   p->unit = unit;
-  p->description = description;
+  p->description = std::move(description);
   p->binding = binding;
   p->owner = this;
   parameters_.push_back(std::move(p));
@@ -86,33 +103,34 @@ Parameter& Component::add_parameter(const std::string& name, const std::string& 
 }
 
 ArrayParameter& Component::add_array(const std::string& name, const std::string& unit,
-                                     const std::string& description) {
+                                     std::string description) {
   if (declares(name)) throw ModelError("'" + name + "' is declared twice", {}, path());
   auto a = std::make_unique<ArrayParameter>();
   a->name = name;
   a->unit = unit;
-  a->description = description;
+  a->description = std::move(description);
   a->owner = this;
   arrays_.push_back(std::move(a));
   return *arrays_.back();
 }
 
 StringParameter& Component::add_string(const std::string& name, std::string value,
-                                       const std::string& description) {
+                                       std::string description) {
   if (declares(name)) throw ModelError("'" + name + "' is declared twice", {}, path());
-  strings_.push_back(std::make_unique<StringParameter>(StringParameter{name, std::move(value), description, {}}));
+  strings_.push_back(
+      std::make_unique<StringParameter>(StringParameter{name, std::move(value), std::move(description), {}}));
   return *strings_.back();
 }
 
 Variable& Component::add_variable(const std::string& name, const std::string& unit,
-                                  const VariableOptions& options) {
+                                  VariableOptions options) {
   if (!name.empty() && declares(name))
     throw ModelError("'" + name + "' is declared twice", {}, path());
   auto v = std::make_unique<Variable>();
   v->name = name;
   v->symbol = symbolic::new_symbol(name);
   v->unit = unit;
-  v->description = options.description;
+  v->description = std::move(options.description);
   if (options.start) v->start = Expr(*options.start);
   v->fixed = options.fixed;
   v->nominal = options.nominal;
@@ -128,15 +146,14 @@ Component& Component::add_child(const std::string& name, std::unique_ptr<Compone
   child->name_ = name;
   child->parent_ = this;
   if (child->type_name_.empty()) child->type_name_ = Registry::global().name_of(typeid(*child));
-  child_index_.emplace(name, child.get());
   children_.push_back(std::move(child));
+  index_child(name, children_.back().get());
   return *children_.back();
 }
 
-void Component::collect_equations(Equations& eq) const {
+void Component::collect_equations(Equations& eq, const std::string& origin) const {
   std::size_t first = eq.list().size();
   equations(eq);
-  std::string origin = path();
   for (std::size_t k = first; k < eq.list().size(); ++k)
     if (eq.list()[k].origin.empty()) eq.list()[k].origin = origin;
   for (const Equation& e : extra_equations_) eq.add(e);
@@ -152,20 +169,18 @@ void Component::assign_names(const std::string& prefix) {
 }
 
 Expr Component::parameter(const std::string& name, const std::string& unit, double default_value,
-                          const std::string& description) {
-  return add_parameter(name, unit, Expr(default_value), description).expr();
+                          std::string description) {
+  return add_parameter(name, unit, Expr(default_value), std::move(description)).expr();
 }
 
-Expr Component::integer_parameter(const std::string& name, long default_value,
-                                  const std::string& description) {
-  Parameter& p = add_parameter(name, "", Expr(static_cast<double>(default_value)), description);
+Expr Component::integer_parameter(const std::string& name, long default_value, std::string description) {
+  Parameter& p = add_parameter(name, "", Expr(static_cast<double>(default_value)), std::move(description));
   p.is_integer = true;
   return p.expr();
 }
 
-Expr Component::boolean_parameter(const std::string& name, bool default_value,
-                                  const std::string& description) {
-  Parameter& p = add_parameter(name, "", Expr(default_value ? 1.0 : 0.0), description);
+Expr Component::boolean_parameter(const std::string& name, bool default_value, std::string description) {
+  Parameter& p = add_parameter(name, "", Expr(default_value ? 1.0 : 0.0), std::move(description));
   p.is_boolean = true;
   return p.expr();
 }
@@ -186,16 +201,16 @@ Expr Component::enumeration_parameter(const std::string& name, std::vector<std::
 
 const ArrayParameter& Component::vector_parameter(const std::string& name, const std::string& unit,
                                                   std::vector<double> default_values,
-                                                  const std::string& description) {
-  ArrayParameter& a = add_array(name, unit, description);
+                                                  std::string description) {
+  ArrayParameter& a = add_array(name, unit, std::move(description));
   a.assign_vector(std::vector<Expr>(default_values.begin(), default_values.end()));
   return a;
 }
 
 const ArrayParameter& Component::matrix_parameter(const std::string& name, const std::string& unit,
                                                   std::vector<std::vector<double>> default_rows,
-                                                  const std::string& description) {
-  ArrayParameter& a = add_array(name, unit, description);
+                                                  std::string description) {
+  ArrayParameter& a = add_array(name, unit, std::move(description));
   std::size_t columns = default_rows.empty() ? 0 : default_rows[0].size();
   std::vector<Expr> elements;
   for (const auto& row : default_rows) {
@@ -207,32 +222,31 @@ const ArrayParameter& Component::matrix_parameter(const std::string& name, const
 }
 
 const StringParameter& Component::string_parameter(const std::string& name, std::string default_value,
-                                                   const std::string& description) {
-  return add_string(name, std::move(default_value), description);
+                                                   std::string description) {
+  return add_string(name, std::move(default_value), std::move(description));
 }
 
-Expr Component::variable(const std::string& name, const std::string& unit,
-                         const VariableOptions& options) {
-  return add_variable(name, unit, options).expr();
+Expr Component::variable(const std::string& name, const std::string& unit, VariableOptions options) {
+  return add_variable(name, unit, std::move(options)).expr();
 }
 
-Expr Component::boolean_variable(const std::string& name, const VariableOptions& options) {
-  Variable& v = add_variable(name, "", options);
+Expr Component::boolean_variable(const std::string& name, VariableOptions options) {
+  Variable& v = add_variable(name, "", std::move(options));
   v.variability = Variability::Discrete;
   v.kind = ValueKind::Boolean;
   return v.expr();
 }
 
-Expr Component::integer_variable(const std::string& name, const VariableOptions& options) {
-  Variable& v = add_variable(name, "", options);
+Expr Component::integer_variable(const std::string& name, VariableOptions options) {
+  Variable& v = add_variable(name, "", std::move(options));
   v.variability = Variability::Discrete;
   v.kind = ValueKind::Integer;
   return v.expr();
 }
 
 Expr Component::discrete_variable(const std::string& name, const std::string& unit,
-                                  const VariableOptions& options) {
-  Variable& v = add_variable(name, unit, options);
+                                  VariableOptions options) {
+  Variable& v = add_variable(name, unit, std::move(options));
   v.variability = Variability::Discrete;
   return v.expr();
 }

@@ -88,12 +88,11 @@ class Component {
 
   // Run-time extension (netlist sub-models, `extends` with extra equations).
   Parameter& add_parameter(const std::string& name, const std::string& unit, Expr binding,
-                           const std::string& description);
+                           std::string description);
   Variable& add_variable(const std::string& name, const std::string& unit,
-                         const VariableOptions& options = {});
-  ArrayParameter& add_array(const std::string& name, const std::string& unit,
-                            const std::string& description);
-  StringParameter& add_string(const std::string& name, std::string value, const std::string& description);
+                         VariableOptions options = {});
+  ArrayParameter& add_array(const std::string& name, const std::string& unit, std::string description);
+  StringParameter& add_string(const std::string& name, std::string value, std::string description);
   Component& add_child(const std::string& name, std::unique_ptr<Component> child);
   // A sub-model showing an inner connector outside under another name
   // (`connectors: {p: R1.p}`): find_child(name) then gives the inner one.
@@ -102,7 +101,9 @@ class Component {
   void add_when(WhenClause clause) { extra_whens_.push_back(std::move(clause)); }
   void add_initial_equation(Equation equation) { initial_equations_.push_back(std::move(equation)); }
   // All equations of this component: equations() then the added ones.
-  void collect_equations(Equations& eq) const;
+  void collect_equations(Equations& eq) const { collect_equations(eq, path()); }
+  // The same, with the component's path already known (`origin`).
+  void collect_equations(Equations& eq, const std::string& origin) const;
   const std::vector<Equation>& initial_equations() const { return initial_equations_; }
 
   // Connect statements made in this component's scope.
@@ -115,31 +116,26 @@ class Component {
  protected:
   // Declarations for constructors. Each returns the symbol's expression.
   Expr parameter(const std::string& name, const std::string& unit, double default_value,
-                 const std::string& description);
-  Expr integer_parameter(const std::string& name, long default_value,
-                         const std::string& description);
-  Expr boolean_parameter(const std::string& name, bool default_value,
-                         const std::string& description);
+                 std::string description);
+  Expr integer_parameter(const std::string& name, long default_value, std::string description);
+  Expr boolean_parameter(const std::string& name, bool default_value, std::string description);
   // An enumeration: `literals` in Modelica order, `default_literal` among them.
   Expr enumeration_parameter(const std::string& name, std::vector<std::string> literals,
                              const std::string& default_literal, const std::string& description);
   // Vectors and matrices (ArrayParameter); the netlist may resize them.
   const ArrayParameter& vector_parameter(const std::string& name, const std::string& unit,
-                                         std::vector<double> default_values,
-                                         const std::string& description);
+                                         std::vector<double> default_values, std::string description);
   const ArrayParameter& matrix_parameter(const std::string& name, const std::string& unit,
                                          std::vector<std::vector<double>> default_rows,
-                                         const std::string& description);
+                                         std::string description);
   const StringParameter& string_parameter(const std::string& name, std::string default_value,
-                                          const std::string& description);
-  Expr variable(const std::string& name, const std::string& unit,
-                const VariableOptions& options = {});
+                                          std::string description);
+  Expr variable(const std::string& name, const std::string& unit, VariableOptions options = {});
   // Discrete-time variables: constant between events (Modelica Boolean,
   // Integer, or a Real assigned in a when clause).
-  Expr boolean_variable(const std::string& name, const VariableOptions& options = {});
-  Expr integer_variable(const std::string& name, const VariableOptions& options = {});
-  Expr discrete_variable(const std::string& name, const std::string& unit,
-                         const VariableOptions& options = {});
+  Expr boolean_variable(const std::string& name, VariableOptions options = {});
+  Expr integer_variable(const std::string& name, VariableOptions options = {});
+  Expr discrete_variable(const std::string& name, const std::string& unit, VariableOptions options = {});
   Expr potential(const std::string& name, const std::string& unit);
   Expr flow(const std::string& name, const std::string& unit);
   // A connector whose value is the connector itself (RealInput u, RealOutput y).
@@ -173,8 +169,11 @@ class Component {
   std::vector<Equation> initial_equations_;
   std::vector<Connection> connections_;
   std::vector<std::pair<std::string, Component*>> exposed_;
-  // Children and exposed connectors by name: arrays of 1e5 cells make a
-  // linear search quadratic.
+  // Children and exposed connectors by name, once there are more than a few:
+  // arrays of 1e5 cells make a linear search quadratic, and most components
+  // have two pins, for which a hash map costs more than it saves.
+  static constexpr std::size_t kIndexedChildren = 8;
+  void index_child(const std::string& name, Component* child);
   std::unordered_map<std::string, Component*> child_index_;
 };
 

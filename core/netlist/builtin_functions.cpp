@@ -18,6 +18,7 @@ constexpr BuiltinFunction kBuiltins[] = {
     {"mod", 2, true},      {"rem", 2, true},      {"noEvent", 1, true}, {"smooth", 2, true},
     {"homotopy", 2, true}, {"der", 1, false},     {"pre", 1, false},    {"edge", 1, false},
     {"change", 1, false},  {"initial", 0, false}, {"sample", 2, false},
+    {"delay", 2, false},
 };
 
 }  // namespace

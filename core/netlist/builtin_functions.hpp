@@ -12,7 +12,7 @@ struct BuiltinFunction {
   std::string_view name;
   int arguments;
   // Has a value from its arguments alone (sin, min, noEvent, smooth, homotopy);
-  // false for der, pre, edge, change, initial, sample, which need a simulation.
+  // false for der, pre, edge, change, initial, sample, delay, which need a simulation.
   bool numeric;
 };
 

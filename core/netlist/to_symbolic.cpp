@@ -14,7 +14,7 @@ using symbolic::Op;
 
 // The operation whose Modelica function name is `name` (function_name(Op)).
 Op function_op(const std::string& name) {
-  for (int k = static_cast<int>(Op::Add); k <= static_cast<int>(Op::Change); ++k) {
+  for (int k = static_cast<int>(Op::Add); k <= static_cast<int>(Op::Delay); ++k) {
     Op op = static_cast<Op>(k);
     if (symbolic::function_name(op) == name) return op;
   }

@@ -10,6 +10,7 @@
 #include "core/events/partition.hpp"
 #include "core/compile/initial_problem.hpp"
 #include "core/compile/output_evaluator.hpp"
+#include "core/compile/sparse_jacobian.hpp"
 #include "core/flatten/flatten.hpp"
 #include "core/instantiate/instantiate.hpp"
 #include "core/netlist/imports.hpp"
@@ -64,6 +65,7 @@ BuiltModel build_model(const std::string& file, const std::vector<instantiate::P
   built.instance = instantiate::instantiate(decl, imported, overrides);
   built.timings.instantiate = clock.lap();
   flatten::FlatSystem flat = flatten::flatten(*built.instance.root, built.instance.model_name);
+  built.declared.reserve(flat.variables.size());
   for (const auto& v : flat.variables) built.declared.emplace_back(v.name, v.symbol);
   const int flat_equations = static_cast<int>(flat.equations.size());
   const int flat_unknowns = static_cast<int>(flat.variables.size());
@@ -106,7 +108,18 @@ SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
 
   Stopwatch clock;
   compile::EventProgram events(form);
-  compile::CompiledDae dae(form, &events);
+  // One gradient per residual, for both the iteration matrix and the initial problem's Jacobian.
+  std::vector<symbolic::Expr> residuals;
+  residuals.reserve(form.residuals.size());
+  for (const auto& r : form.residuals) residuals.push_back(r.expr);
+  std::vector<symbolic::SymbolId> unknowns;  // the columns of both: y, and y' of the states
+  unknowns.reserve(2 * form.slots.size());
+  for (const auto& slot : form.slots) {
+    unknowns.push_back(slot.symbol);
+    if (slot.differential) unknowns.push_back(slot.derivative);
+  }
+  const compile::ResidualGradients gradients(residuals, unknowns);
+  compile::CompiledDae dae(form, &events, &gradients);
   compile::VariableExpressions expressions(form);
   std::vector<symbolic::Expr> output_exprs;
   std::vector<std::string> names;
@@ -116,7 +129,9 @@ SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
   }
   compile::OutputEvaluator evaluator(form, output_exprs);
   evaluator.bind_discrete_values(&events.values());
-  compile::InitialProblem initial(form, integration.start_time);
+  if (events.has_delays())
+    evaluator.bind_delayed_values([&events](double t, double* memory) { events.write_delayed_values(t, memory); });
+  compile::InitialProblem initial(form, integration.start_time, &gradients);
   model.timings.compile = clock.lap();
 
   std::vector<double> x = initial.start_guess();
@@ -149,6 +164,12 @@ SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
                      "\n  hint: give better start values or initial equations");
   }
   initial.split(x, y, yp);
+  events.start_delay_history(integration.start_time, y.data(), yp.data());
+  if (events.has_delays()) {
+    // A step never longer than the shortest delay: it reads recorded history only.
+    double limit = events.shortest_delay();
+    integration.max_step = integration.max_step > 0 ? std::min(integration.max_step, limit) : limit;
+  }
   model.timings.initialize = clock.lap();
 
   SimulationResult result;

@@ -5,6 +5,7 @@
 
 #include "core/common/error.hpp"
 #include "core/symbolic/analysis.hpp"
+#include "core/symbolic/symbol_map.hpp"
 #include "core/symbolic/traversal.hpp"
 
 namespace causeway::simplify {
@@ -22,11 +23,17 @@ struct Decomposition {
   bool simple = true;
 };
 
-// Splits a residual into ±variables plus a variable-free rest, giving up as
-// soon as it is not of that shape (or has more than two variables).
-Decomposition decompose(const Expr& residual, const symbolic::SymbolMap<std::size_t>& unknowns) {
+// Splits the residual lhs - rhs into ±variables plus a variable-free rest,
+// giving up as soon as it is not of that shape (or has more than two
+// variables). The two sides are taken as the difference node would be,
+// without making that node.
+Decomposition decompose(const Expr& lhs, const Expr& rhs, const symbolic::SymbolMap<std::size_t>& unknowns) {
   Decomposition d;
-  std::vector<std::pair<Expr, double>> stack{{residual, 1.0}};
+  symbolic::detail::Scratch<std::vector<std::pair<Expr, double>>> scratch;
+  std::vector<std::pair<Expr, double>>& stack = *scratch;
+  stack.clear();
+  stack.push_back({lhs, 1.0});
+  stack.push_back({rhs, -1.0});
   while (!stack.empty() && d.simple) {
     auto [e, sign] = stack.back();
     stack.pop_back();
@@ -42,11 +49,15 @@ Decomposition decompose(const Expr& residual, const symbolic::SymbolMap<std::siz
         }
         [[fallthrough]];
       default: {
-        for (SymbolId s : symbolic::symbols_of(e))
-          if (unknowns.contains(s)) d.simple = false;
-        if (symbolic::contains_op(e, Op::Der) || symbolic::contains_op(e, Op::Pre) ||
-            symbolic::contains_op(e, Op::Time))
-          d.simple = false;
+        // The rest must be free of unknowns, derivatives, pre() and time.
+        if (!e.is_constant()) {
+          symbolic::for_each_node(e, [&](const Expr& n) {
+            bool free = n.is_symbol() ? !unknowns.contains(n.symbol_id())
+                                      : n.op() != Op::Der && n.op() != Op::Pre && n.op() != Op::Time;
+            if (!free) d.simple = false;
+            return free;
+          });
+        }
         d.rest = sign > 0 ? d.rest + e : d.rest - e;
       }
     }
@@ -134,7 +145,7 @@ SimplifiedSystem eliminate_once(flatten::FlatSystem flat, const std::vector<bool
 
   for (std::size_t e = 0; e < flat.equations.size(); ++e) {
     if (candidates && !(*candidates)[e]) continue;
-    Decomposition d = decompose(flat.equations[e].residual(), unknowns);
+    Decomposition d = decompose(flat.equations[e].lhs, flat.equations[e].rhs, unknowns);
     if (!d.simple || d.variables.empty()) continue;
     auto [a, ca] = d.variables[0];
     auto [ra, pa] = classes.find(*index.find(a));
@@ -190,22 +201,36 @@ SimplifiedSystem eliminate_once(flatten::FlatSystem flat, const std::vector<bool
     out.aliases.push_back({alias_var.symbol, alias_var.name, value});
   }
 
-  for (std::size_t k = 0; k < n; ++k)
-    if (!replacement.contains(flat.variables[k].symbol)) out.system.variables.push_back(flat.variables[k]);
+  // The remaining variables and equations, compacted in place: the vectors
+  // of a large model are not reallocated on every pass.
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (replacement.contains(flat.variables[k].symbol)) continue;
+    if (kept != k) flat.variables[kept] = std::move(flat.variables[k]);
+    ++kept;
+  }
+  flat.variables.erase(flat.variables.begin() + static_cast<std::ptrdiff_t>(kept), flat.variables.end());
+  out.system.variables = std::move(flat.variables);
+  kept = 0;
   for (std::size_t e = 0; e < flat.equations.size(); ++e) {
     if (consumed[e]) continue;
-    auto eq = flat.equations[e];
+    flatten::FlatEquation& eq = flat.equations[e];
+    const Expr lhs = symbolic::substitute(eq.lhs, replacement);
+    const Expr rhs = symbolic::substitute(eq.rhs, replacement);
+    changed.push_back(!lhs.same(eq.lhs) || !rhs.same(eq.rhs));
+    eq.lhs = lhs;
+    eq.rhs = rhs;
+    if (kept != e) flat.equations[kept] = std::move(eq);
+    ++kept;
+  }
+  flat.equations.erase(flat.equations.begin() + static_cast<std::ptrdiff_t>(kept), flat.equations.end());
+  out.system.equations = std::move(flat.equations);
+  for (auto& eq : flat.initial_equations) {
     eq.lhs = symbolic::substitute(eq.lhs, replacement);
     eq.rhs = symbolic::substitute(eq.rhs, replacement);
-    changed.push_back(!eq.lhs.same(flat.equations[e].lhs) || !eq.rhs.same(flat.equations[e].rhs));
-    out.system.equations.push_back(std::move(eq));
   }
-  for (auto eq : flat.initial_equations) {
-    eq.lhs = symbolic::substitute(eq.lhs, replacement);
-    eq.rhs = symbolic::substitute(eq.rhs, replacement);
-    out.system.initial_equations.push_back(std::move(eq));
-  }
-  out.system.model_name = flat.model_name;
+  out.system.initial_equations = std::move(flat.initial_equations);
+  out.system.model_name = std::move(flat.model_name);
   out.system.parameters = std::move(flat.parameters);
   return out;
 }

@@ -13,29 +13,56 @@ namespace causeway::solve {
 EventHandler::EventHandler(DaeProblem& problem, IdaSession& session,
                            const IntegrationOptions& options, OutputSink& sink,
                            IntegrationStats& stats)
-    : problem_(problem), session_(session), options_(options), sink_(sink), stats_(stats) {}
+    : problem_(problem), session_(session), options_(options), sink_(sink), stats_(stats) {
+  for (double id : problem.differential_ids()) differential_.push_back(id != 0.0);
+}
 
 void EventHandler::handle(double t, const std::vector<int>* roots_found, double next_time) {
   const int n = problem_.size();
-  std::vector<double> y(session_.y(), session_.y() + n), yp(session_.yp(), session_.yp() + n);
+  y_.assign(session_.y(), session_.y() + n);
+  yp_.assign(session_.yp(), session_.yp() + n);
   if (options_.event_rows) {  // the left limit
-    sink_.write(t, y.data(), yp.data());
+    sink_.write(t, y_.data(), yp_.data());
     ++stats_.output_rows;
   }
+  // The event logic extrapolates relations along y' (where g is heading just
+  // after t). For the algebraic unknowns it keeps the left limit's y': a
+  // switch's curve parameter s is continuous across the switching and
+  // crosses zero there, but its right-limit derivative may vanish (an ideal
+  // diode turning off into a capacitor: the diode voltage touches zero
+  // quadratically), which would leave the relation to rounding noise; the
+  // left limit's direction is the direction of the crossing that caused the
+  // event. IDA restarts with the consistent right-limit derivatives.
+  left_yp_ = yp_;
   const int* roots = roots_found ? roots_found->data() : nullptr;
   // Relations that flip again after every re-initialization at the same
   // instant are the limit case of chattering: events in a zero interval.
   const int limit = std::max(2, options_.max_events_in_vanishing_interval);
+  session_.record_model(t, y_.data(), yp_.data(), next_time);
+  y_before_ = y_;
   for (int iteration = 0;; ++iteration) {
     if (iteration == limit) chattering(t, limit, 0.0, problem_.changed_relation());
-    problem_.handle_event(t, y.data(), yp.data(), roots);
+    for (int k = 0; k < n; ++k)
+      if (!differential_[k]) yp_[k] = left_yp_[k];
+    problem_.handle_event(t, y_.data(), yp_.data(), roots);
     roots = nullptr;
-    session_.restart_consistent(t, y.data(), yp.data(), next_time);
-    if (!problem_.relations_changed(t, y.data(), yp.data())) break;
+    // Nothing continuous changed and no relation awaits another round (a
+    // crossing that only confirms its relation, as after a switching at a
+    // tangency, where the rounding of s makes IDA find the crossing again
+    // just after the restart): IDA goes on with its history, no restart.
+    if (iteration == 0 && y_ == y_before_ &&
+        !session_.model_changed(t, y_.data(), yp_.data(), next_time) &&
+        !problem_.relations_changed(t, y_.data(), yp_.data()))
+      break;
+    session_.restart_consistent(t, y_.data(), yp_.data(), next_time);
+    event_yp_ = yp_;
+    for (int k = 0; k < n; ++k)
+      if (!differential_[k]) event_yp_[k] = left_yp_[k];
+    if (!problem_.relations_changed(t, y_.data(), event_yp_.data())) break;
   }
   ++stats_.events;
   if (options_.event_rows) {  // the right limit
-    sink_.write(t, y.data(), yp.data());
+    sink_.write(t, y_.data(), yp_.data());
     ++stats_.output_rows;
   }
   check_chattering(t, roots_found);

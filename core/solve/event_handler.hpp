@@ -29,6 +29,8 @@ class EventHandler {
   const IntegrationOptions& options_;
   OutputSink& sink_;
   IntegrationStats& stats_;
+  std::vector<bool> differential_;                              // per unknown
+  std::vector<double> y_, yp_, left_yp_, event_yp_, y_before_;  // buffers of handle()
   std::deque<double> recent_times_;
   std::deque<std::vector<int>> recent_roots_;  // the root functions that fired, per event
 };

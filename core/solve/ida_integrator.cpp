@@ -52,6 +52,7 @@ OutputGrid output_grid(const IntegrationOptions& options) {
   double range = options.stop_time - options.start_time;
   grid.interval = options.interval > 0 ? options.interval : range / kDefaultIntervals;
   if (range == 0) return grid;
+  grid.times = UniformTimes(grid.start_time, grid.interval);
   // Index of the last row: the first k with t_k >= stop - 1e-9 * interval.
   double last = std::ceil(range / grid.interval - kGridMergeFraction);
   grid.rows = static_cast<long>(std::max(1.0, last)) + 1;
@@ -118,9 +119,9 @@ static IntegrationStats integrate_padded(DaeProblem& problem, std::vector<double
   const int size = problem.size();
   Progress progress(grid.start_time, grid.stop_time, options.progress);
   IdaSession session(problem, options);
-  session.init(grid.start_time, y.data(), yp.data());
-  EventHandler events(problem, session, options, sink, stats);
   double next_event = problem.next_time_event(grid.start_time);
+  session.init(grid.start_time, y.data(), yp.data(), grid.time(1));
+  EventHandler events(problem, session, options, sink, stats);
   session.set_stop_time(std::min(next_event, grid.stop_time));
   for (long row = 1; row < grid.rows;) {
     double t_out = grid.time(row);
@@ -129,8 +130,11 @@ static IntegrationStats integrate_padded(DaeProblem& problem, std::vector<double
     bool time_event = reached.time == next_event && next_event < grid.stop_time;
     if (reached.stop == IdaSession::Stop::Root || time_event) {
       double next_output = row + 1 < grid.rows ? grid.time(row + 1) : grid.stop_time;
-      events.handle(reached.time, reached.stop == IdaSession::Stop::Root ? &reached.roots_found : nullptr,
-                    reached.time < t_out ? t_out : next_output);
+      // The restart's time scale: the next output or time event.
+      double ahead = std::min(reached.time < t_out ? t_out : next_output,
+                              problem.next_time_event(reached.time));
+      events.handle(reached.time,
+                    reached.stop == IdaSession::Stop::Root ? &reached.roots_found : nullptr, ahead);
       next_event = problem.next_time_event(reached.time);
       session.set_stop_time(std::min(next_event, grid.stop_time));
     }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/solve/dae_problem.hpp"
+#include "core/solve/uniform_times.hpp"
 
 namespace causeway::solve {
 
@@ -37,15 +38,16 @@ class OutputSink {
   virtual void write(double t, const double* y, const double* yp) = 0;
 };
 
-// The output times: row k is at start + k * interval, the last row exactly at
-// stop. A grid point within 1e-9 * interval of stop is merged into stop, so
-// floating-point drift never adds a sliver row.
+// The output times: row k is at start + k * interval (UniformTimes: from k,
+// never accumulated, and the same double as a sample() instant at the same
+// decimal time), the last row exactly at stop. A grid point within
+// 1e-9 * interval of stop is merged into stop, so floating-point drift never
+// adds a sliver row.
 struct OutputGrid {
   double start_time = 0, stop_time = 0, interval = 0;
   long rows = 1;
-  double time(long row) const {
-    return row == rows - 1 ? stop_time : start_time + static_cast<double>(row) * interval;
-  }
+  UniformTimes times;
+  double time(long row) const { return row == rows - 1 ? stop_time : times.at(row); }
 };
 // Throws ModelError for stop < start, a negative interval or tolerance, or
 // non-finite times.

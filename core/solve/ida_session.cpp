@@ -4,15 +4,17 @@
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <numeric>
 
 #include "core/common/error.hpp"
+#include "core/solve/consistent_restart.hpp"
+#include "core/solve/klu_linear_solver.hpp"
 #include "core/solve/solver_error.hpp"
 
 namespace causeway::solve {
@@ -46,19 +48,29 @@ struct IdaSession::Impl {
   SUNContext context = nullptr;
   N_Vector y = nullptr, yp = nullptr, absolute_tolerances = nullptr, differential_ids = nullptr;
   SUNMatrix jacobian = nullptr;
-  SUNLinearSolver linear_solver = nullptr;
   void* ida = nullptr;
   bool initialized = false;
   double last_time = 0;
+  // IDAReInit resets IDA's counters: those of the segments before the last
+  // restart are kept here. Residual and Jacobian evaluations are counted by
+  // the callbacks themselves (IDA resets its Jacobian count at a later point).
+  IntegrationStats earlier;
+  long residual_calls = 0, jacobian_calls = 0;
   std::string callback_error;  // what a callback caught, for the SolverError
   std::string ida_message;     // the last error IDA reported through its handler
+
+  // IDA's linear solver (one symbolic analysis for the run) and the
+  // consistent restarts; created in the IdaSession constructor.
+  std::unique_ptr<KluLinearSolver> linear_solver;
+  std::unique_ptr<ConsistentRestart> restart;
 
   Impl(DaeProblem& problem, const IntegrationOptions& options)
       : problem(problem), options(options), size(problem.size()) {}
 
   ~Impl() {
     if (ida != nullptr) IDAFree(&ida);
-    if (linear_solver != nullptr) SUNLinSolFree(linear_solver);
+    linear_solver.reset();
+    restart.reset();
     if (jacobian != nullptr) SUNMatDestroy(jacobian);
     for (N_Vector vector : {y, yp, absolute_tolerances, differential_ids}) {
       if (vector != nullptr) N_VDestroy(vector);
@@ -78,6 +90,8 @@ struct IdaSession::Impl {
     std::string reason = fmt::format("{} failed: {} ({})", call, flag_name, flag);
     if (!ida_message.empty()) reason += ": " + ida_message;
     if (!callback_error.empty()) reason += "; " + callback_error;
+    if (linear_solver && !linear_solver->failure().empty())
+      reason += "; " + linear_solver->failure();
     double time = last_time;
     if (initialized) IDAGetCurrentTime(ida, &time);
     throw SolverError(time, std::move(reason), suspects());
@@ -120,6 +134,24 @@ struct IdaSession::Impl {
     return names;
   }
 
+  // IDA's default first step (IDASolve: 0.001 of the distance to the first
+  // output, at most 0.5 / ||y'|| in its weighted RMS norm) with the y' of
+  // the states only.
+  double first_step_of_states(double distance) const {
+    const double* atol = data(absolute_tolerances);
+    const double* ids = data(differential_ids);
+    double sum = 0;
+    for (int k = 0; k < size; ++k) {
+      if (ids[k] == 0.0) continue;
+      const double w = data(yp)[k] / (options.relative_tolerance * std::abs(data(y)[k]) + atol[k]);
+      sum += w * w;
+    }
+    const double norm = std::sqrt(sum / size);
+    double h = 0.001 * distance;
+    if (norm * h > 0.5) h = 0.5 / norm;
+    return h;
+  }
+
   // Called from a catch block of a callback: must not throw itself.
   void remember_failure(const char* callback, double t, const char* what) noexcept {
     try {
@@ -132,6 +164,7 @@ struct IdaSession::Impl {
   static int residual_callback(realtype t, N_Vector y, N_Vector yp, N_Vector r,
                                void* user_data) noexcept {
     auto& impl = *static_cast<Impl*>(user_data);
+    ++impl.residual_calls;
     try {
       double* values = impl.data(r);
       if (!impl.problem.residual(t, impl.data(y), impl.data(yp), values)) return 1;
@@ -161,6 +194,7 @@ struct IdaSession::Impl {
                                SUNMatrix matrix, void* user_data, N_Vector, N_Vector,
                                N_Vector) noexcept {
     auto& impl = *static_cast<Impl*>(user_data);
+    ++impl.jacobian_calls;
     try {
       // IDA zeroes the whole sparse matrix (indices included) before each
       // call, so the fixed pattern is written every time.
@@ -171,7 +205,6 @@ struct IdaSession::Impl {
                 SUNSparseMatrix_IndexValues(matrix));
       double* values = SUNSparseMatrix_Data(matrix);
       if (!impl.problem.jacobian(t, impl.data(y), impl.data(yp), cj, values)) return 1;
-      SUNLinSol_KLUReInit(impl.linear_solver, matrix, pattern.nonzeros(), SUNKLU_REINIT_PARTIAL);
       return all_finite(values, pattern.row_indices.size()) ? 0 : 1;
     } catch (const std::exception& error) {
       impl.remember_failure("Jacobian", t, error.what());
@@ -219,12 +252,14 @@ IdaSession::IdaSession(DaeProblem& problem, const IntegrationOptions& options)
   std::vector<double> ids = problem.differential_ids();
   if (static_cast<int>(ids.size()) != impl.size) internal_error("differential_ids has wrong size");
   std::copy(ids.begin(), ids.end(), impl.data(impl.differential_ids));
+  const double* atol = impl.data(impl.absolute_tolerances);
+  impl.restart = std::make_unique<ConsistentRestart>(problem, options.relative_tolerance,
+                                                     std::vector<double>(atol, atol + impl.size));
 
   impl.jacobian =
       SUNSparseMatrix(impl.size, impl.size, std::max(1, pattern.nonzeros()), CSC_MAT, impl.context);
   if (impl.jacobian == nullptr) throw SolverError(impl.last_time, "SUNSparseMatrix failed");
-  impl.linear_solver = SUNLinSol_KLU(impl.y, impl.jacobian, impl.context);
-  if (impl.linear_solver == nullptr) throw SolverError(impl.last_time, "SUNLinSol_KLU failed");
+  impl.linear_solver = std::make_unique<KluLinearSolver>(impl.context, pattern);
   impl.ida = IDACreate(impl.context);
   if (impl.ida == nullptr) throw SolverError(impl.last_time, "IDACreate failed");
   impl.check(IDASetErrHandlerFn(impl.ida, &Impl::error_handler, &impl), "IDASetErrHandlerFn");
@@ -232,12 +267,31 @@ IdaSession::IdaSession(DaeProblem& problem, const IntegrationOptions& options)
 
 IdaSession::~IdaSession() = default;
 
-void IdaSession::init(double t0, const double* y, const double* yp) {
+namespace {
+
+// The time scale of a restart at t: up to the next output or event (an output
+// time a rounding error away is no use: IDA rejects a tiny interval).
+double time_ahead(double t, double next_time) {
+  const double scale = std::max(1.0, std::abs(t));
+  return next_time > t + 1e-9 * scale ? next_time - t : 1e-6 * scale;
+}
+
+}  // namespace
+
+void IdaSession::init(double t0, const double* y, const double* yp, double next_time) {
   Impl& impl = *impl_;
   if (impl.initialized) internal_error("IdaSession::init called twice");
   std::copy(y, y + impl.size, impl.data(impl.y));
   std::copy(yp, yp + impl.size, impl.data(impl.yp));
   impl.last_time = t0;
+  // Initialization leaves y'_a at 0: make it consistent. The first step is
+  // the one IDA's own rule gives for the derivatives of the states, min(h/1000,
+  // 0.5/||y'_d||) (its rule over all of y' would now shrink with y'_a), so a
+  // continuous model starts as it always has; restarts size theirs from y''.
+  const double ahead = time_ahead(t0, next_time);
+  const double first_step = impl.first_step_of_states(ahead);
+  if (impl.restart->has_algebraic_unknowns())
+    impl.restart->algebraic_derivatives(t0, impl.data(impl.y), impl.data(impl.yp), ahead);
   impl.check(IDAInit(impl.ida, &Impl::residual_callback, t0, impl.y, impl.yp), "IDAInit");
   impl.initialized = true;
   if (impl.problem.root_count() > 0)
@@ -245,7 +299,7 @@ void IdaSession::init(double t0, const double* y, const double* yp) {
   impl.check(IDASetUserData(impl.ida, &impl), "IDASetUserData");
   impl.check(IDASVtolerances(impl.ida, impl.options.relative_tolerance, impl.absolute_tolerances),
              "IDASVtolerances");
-  impl.check_linear(IDASetLinearSolver(impl.ida, impl.linear_solver, impl.jacobian),
+  impl.check_linear(IDASetLinearSolver(impl.ida, impl.linear_solver->get(), impl.jacobian),
                     "IDASetLinearSolver");
   impl.check_linear(IDASetJacFn(impl.ida, &Impl::jacobian_callback), "IDASetJacFn");
   impl.check(IDASetId(impl.ida, impl.differential_ids), "IDASetId");
@@ -254,6 +308,7 @@ void IdaSession::init(double t0, const double* y, const double* yp) {
     impl.check(IDASetMaxStep(impl.ida, impl.options.max_step), "IDASetMaxStep");
   }
   set_stop_time(impl.options.stop_time);
+  impl.check(IDASetInitStep(impl.ida, first_step), "IDASetInitStep");
 }
 
 void IdaSession::reinit(double t0, const double* y, const double* yp) {
@@ -262,6 +317,7 @@ void IdaSession::reinit(double t0, const double* y, const double* yp) {
   std::copy(y, y + impl.size, impl.data(impl.y));
   std::copy(yp, yp + impl.size, impl.data(impl.yp));
   impl.last_time = t0;
+  impl.earlier = stats();
   impl.check(IDAReInit(impl.ida, t0, impl.y, impl.yp), "IDAReInit");
 }
 
@@ -292,16 +348,35 @@ IdaSession::Advance IdaSession::advance(double t_out) {
 
 void IdaSession::restart_consistent(double t, double* y, double* yp, double next_time) {
   Impl& impl = *impl_;
+  const double h = time_ahead(t, next_time);
+  if (impl.restart->make_consistent(t, y, yp, h)) {
+    const double first_step = impl.restart->algebraic_derivatives(t, y, yp, h);
+    reinit(t, y, yp);
+    impl.check(IDASetInitStep(impl.ida, first_step), "IDASetInitStep");
+    return;
+  }
+  // A case the direct restart cannot handle (a nonlinear system Newton does
+  // not solve from here, a singular K, a model that fails): IDACalcIC, whose
+  // callbacks name any error.
   reinit(t, y, yp);
-  // IDACalcIC needs a time ahead to size its first step; the next output or
-  // event is the natural one.
-  // (an output time a rounding error away is no use: IDA rejects a tiny interval).
-  const double scale = std::max(1.0, std::abs(t));
-  double ahead = next_time > t + 1e-9 * scale ? next_time : t + 1e-6 * scale;
-  impl.check(IDACalcIC(impl.ida, IDA_YA_YDP_INIT, ahead), "IDACalcIC");
+  impl.check(IDASetInitStep(impl.ida, 0.0), "IDASetInitStep");
+  impl.check(IDACalcIC(impl.ida, IDA_YA_YDP_INIT, t + h), "IDACalcIC");
   impl.check(IDAGetConsistentIC(impl.ida, impl.y, impl.yp), "IDAGetConsistentIC");
   std::copy(impl.data(impl.y), impl.data(impl.y) + impl.size, y);
   std::copy(impl.data(impl.yp), impl.data(impl.yp) + impl.size, yp);
+  const double first_step = impl.restart->algebraic_derivatives(t, y, yp, h);
+  if (first_step > 0) {
+    reinit(t, y, yp);
+    impl.check(IDASetInitStep(impl.ida, first_step), "IDASetInitStep");
+  }
+}
+
+void IdaSession::record_model(double t, const double* y, const double* yp, double next_time) {
+  impl_->restart->record_model(t, y, yp, time_ahead(t, next_time));
+}
+
+bool IdaSession::model_changed(double t, const double* y, const double* yp, double next_time) {
+  return impl_->restart->model_changed(t, y, yp, time_ahead(t, next_time));
 }
 
 double IdaSession::advance_to(double t_out) {
@@ -323,7 +398,7 @@ double IdaSession::current_time() const { return impl_->last_time; }
 long IdaSession::steps() const {
   long steps = 0;
   if (impl_->initialized) IDAGetNumSteps(impl_->ida, &steps);
-  return steps;
+  return impl_->earlier.steps + steps;
 }
 
 IntegrationStats IdaSession::stats() const {
@@ -331,13 +406,18 @@ IntegrationStats IdaSession::stats() const {
   if (!impl_->initialized) return stats;
   void* ida = impl_->ida;
   impl_->check(IDAGetNumSteps(ida, &stats.steps), "IDAGetNumSteps");
-  impl_->check(IDAGetNumResEvals(ida, &stats.residual_evaluations), "IDAGetNumResEvals");
-  impl_->check_linear(IDAGetNumJacEvals(ida, &stats.jacobian_evaluations), "IDAGetNumJacEvals");
   impl_->check(IDAGetNumNonlinSolvIters(ida, &stats.nonlinear_iterations),
                "IDAGetNumNonlinSolvIters");
   impl_->check(IDAGetNumErrTestFails(ida, &stats.error_test_failures), "IDAGetNumErrTestFails");
   impl_->check(IDAGetNumNonlinSolvConvFails(ida, &stats.nonlinear_failures),
                "IDAGetNumNonlinSolvConvFails");
+  const IntegrationStats& e = impl_->earlier;
+  stats.steps += e.steps;
+  stats.residual_evaluations = impl_->residual_calls + impl_->restart->residual_evaluations();
+  stats.jacobian_evaluations = impl_->jacobian_calls + impl_->restart->jacobian_evaluations();
+  stats.nonlinear_iterations += e.nonlinear_iterations;
+  stats.error_test_failures += e.error_test_failures;
+  stats.nonlinear_failures += e.nonlinear_failures;
   return stats;
 }
 

@@ -50,7 +50,7 @@ const char* klu_status_name(int status) {
 
 }  // namespace
 
-KluSolver::KluSolver(const SparsityPattern& pattern)
+KluSolver::KluSolver(const SparsityPattern& pattern, Ordering ordering)
     : column_starts_(pattern.column_starts),
       row_indices_(pattern.row_indices),
       values_(pattern.row_indices.size()),
@@ -60,6 +60,7 @@ KluSolver::KluSolver(const SparsityPattern& pattern)
     internal_error("KluSolver: inconsistent CSC pattern");
   }
   klu_defaults(&klu_->common);
+  klu_->common.ordering = static_cast<int>(ordering);
   // A zero pivot is reported through status and rcond, not by aborting, so
   // the caller can name the singular columns.
   klu_->common.halt_if_singular = 0;
@@ -80,14 +81,21 @@ bool KluSolver::factor(const double* values) {
     failure_ = fmt::format("singular Jacobian: structurally singular (structural rank {} of {})",
                            klu_->symbolic->structural_rank, klu_->symbolic->n);
     rcond_ = 0;
+    zero_pivot_ = true;
     return false;
   }
   if (klu_->numeric == nullptr) return factor_fresh();
   int ok = klu_refactor(column_starts_.data(), row_indices_.data(), values_.data(), klu_->symbolic,
                         klu_->numeric, &klu_->common);
   // Pivots chosen for earlier values may be poor for these; retry with pivoting.
-  if (ok == 0 || !pivots_acceptable()) return factor_fresh();
+  if (ok == 0 || !pivots_acceptable() || rcond_ < kRefactorRcond) return factor_fresh();
   return true;
+}
+
+bool KluSolver::factor_with_new_pivots(const double* values) {
+  if (column_starts_.size() == 1 || klu_->numeric == nullptr) return factor(values);
+  std::copy(values, values + values_.size(), values_.begin());
+  return factor_fresh();
 }
 
 bool KluSolver::factor_fresh() {
@@ -102,6 +110,7 @@ bool KluSolver::factor_fresh() {
 
 bool KluSolver::pivots_acceptable() {
   bool zero_pivot = klu_->common.status == KLU_SINGULAR;
+  zero_pivot_ = zero_pivot;
   klu_rcond(klu_->symbolic, klu_->numeric, &klu_->common);
   rcond_ = std::isfinite(klu_->common.rcond) ? klu_->common.rcond : 0.0;
   if (!zero_pivot && rcond_ >= kSingularRcond) {

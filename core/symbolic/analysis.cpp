@@ -39,8 +39,12 @@ bool contains_op(const Expr& e, Op op) {
 }
 
 Expr rewrite(const Expr& e, const std::function<std::optional<Expr>(const Expr&)>& rule) {
-  Linearized dag = linearize(e);
-  std::vector<Expr> done(dag.nodes.size());
+  detail::Scratch<Linearized> scratch;
+  Linearized& dag = *scratch;
+  linearize_into(std::span(&e, 1), dag);
+  detail::Scratch<std::vector<Expr>> done_scratch;
+  std::vector<Expr>& done = *done_scratch;
+  done.resize(dag.nodes.size());
   for (std::size_t i = 0; i < dag.nodes.size(); ++i) {
     const Expr& n = dag.nodes[i];
     Expr rebuilt = n;
@@ -69,9 +73,17 @@ Expr substitute(const Expr& e, const std::unordered_map<SymbolId, Expr>& replace
 }
 
 Expr substitute(const Expr& e, const SymbolMap<Expr>& replacement) {
-  if (replacement.empty()) return e;
-  Linearized dag = linearize(e);
-  std::vector<Expr> done(dag.nodes.size());
+  if (replacement.empty() || e.is_constant()) return e;
+  if (e.is_symbol()) {
+    const Expr* r = replacement.find(e.symbol_id());
+    return r ? *r : e;
+  }
+  detail::Scratch<Linearized> scratch;
+  Linearized& dag = *scratch;
+  linearize_into(std::span(&e, 1), dag);
+  detail::Scratch<std::vector<Expr>> done_scratch;
+  std::vector<Expr>& done = *done_scratch;
+  done.resize(dag.nodes.size());
   for (std::size_t i = 0; i < dag.nodes.size(); ++i) {
     const Expr& n = dag.nodes[i];
     if (n.is_symbol()) {
@@ -95,8 +107,13 @@ Expr substitute(const Expr& e, const SymbolMap<Expr>& replacement) {
 }
 
 double evaluate(const Expr& e, const std::function<double(SymbolId)>& symbol_value, double time) {
-  Linearized dag = linearize(e);
-  std::vector<double> value(dag.nodes.size());
+  if (e.is_constant()) return e.value();
+  detail::Scratch<Linearized> scratch;
+  Linearized& dag = *scratch;
+  linearize_into(std::span(&e, 1), dag);
+  detail::Scratch<std::vector<double>> value_scratch;
+  std::vector<double>& value = *value_scratch;
+  value.resize(dag.nodes.size());
   for (std::size_t i = 0; i < dag.nodes.size(); ++i) {
     const Expr& n = dag.nodes[i];
     double v = 0.0;

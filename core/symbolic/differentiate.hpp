@@ -1,7 +1,9 @@
 #pragma once
 // Symbolic differentiation (separate from the kernel, STYLE.md lesson 3).
+#include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -34,5 +36,13 @@ namespace causeway::symbolic {
 // over the DAG): the pairs (symbol, d e / d symbol) for every symbol in e whose
 // partial is not identically zero, in first-occurrence order.
 std::vector<std::pair<SymbolId, Expr>> gradient(const Expr& e);
+// As gradient, into `result` (cleared first), for callers that reuse one.
+void gradient_into(const Expr& e, std::vector<std::pair<SymbolId, Expr>>& result);
+// As gradient_into, but only the partials with respect to the symbols that
+// `wanted` marks (wanted[id] != 0; ids past its end are not wanted). The
+// others are not formed at all: a Jacobian over the unknowns needs no
+// derivatives with respect to parameters, which are most of the symbols.
+void gradient_into(const Expr& e, std::vector<std::pair<SymbolId, Expr>>& result,
+                   std::span<const std::uint8_t> wanted);
 
 }  // namespace causeway::symbolic

@@ -1,8 +1,13 @@
 #include "core/symbolic/expr.hpp"
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include <bit>
 #include <cmath>
-#include <deque>
+#include <cstdlib>
+#include <new>
 #include <optional>
 #include <vector>
 
@@ -51,49 +56,123 @@ bool same_key(const Node* n, const NodeKey& k) {
   return true;
 }
 
-// Open addressing with linear probing: one cache line per probe instead of
-// the three pointer hops of a node-based set; interning is the hottest path
-// of model building.
+// Memory for the two big structures of the kernel, the nodes and the
+// intern table: a model of 1e5 cells makes 1e7 nodes, and both are touched at
+// random while it is built. Large blocks ask the kernel for huge pages, so
+// that a lookup costs a cache miss and not also a page walk, and a fresh
+// block a few page faults instead of one per 4 KiB. Never given back.
+void* allocate_block(std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::size_t kHugePage = std::size_t{1} << 21;
+  if (bytes >= kHugePage) {
+    std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+    // Over-allocate by one huge page to align the start.
+    void* raw = mmap(nullptr, rounded + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) throw std::bad_alloc();
+    auto start = reinterpret_cast<std::uintptr_t>(raw);
+    std::uintptr_t aligned = (start + kHugePage - 1) / kHugePage * kHugePage;
+    if (aligned > start) munmap(raw, aligned - start);
+    std::uintptr_t end = start + rounded + kHugePage;
+    if (end > aligned + rounded) munmap(reinterpret_cast<void*>(aligned + rounded), end - (aligned + rounded));
+    madvise(reinterpret_cast<void*>(aligned), rounded, MADV_HUGEPAGE);
+    return reinterpret_cast<void*>(aligned);  // zero-filled
+  }
+#endif
+  void* memory = std::calloc(1, bytes);
+  if (!memory) throw std::bad_alloc();
+  return memory;
+}
+
+void free_block(void* memory, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::size_t kHugePage = std::size_t{1} << 21;
+  if (bytes >= kHugePage) {
+    munmap(memory, (bytes + kHugePage - 1) / kHugePage * kHugePage);
+    return;
+  }
+#endif
+  std::free(memory);
+}
+
+// Nodes in blocks of fixed size: stable addresses, and node `serial` is at
+// blocks[serial / kBlock][serial % kBlock].
+class NodeStore {
+ public:
+  static constexpr std::uint32_t kBlockBits = 16;
+  static constexpr std::uint32_t kBlock = 1u << kBlockBits;
+  std::uint32_t size() const { return size_; }
+  Node& operator[](std::uint32_t serial) const { return blocks_[serial >> kBlockBits][serial & (kBlock - 1)]; }
+  // A new node at the end (serial == the old size).
+  template <class Make>
+  Node& append(Make&& make) {
+    if ((size_ & (kBlock - 1)) == 0) blocks_.push_back(static_cast<Node*>(allocate_block(kBlock * sizeof(Node))));
+    Node* node = make(&blocks_.back()[size_ & (kBlock - 1)]);
+    ++size_;
+    return *node;
+  }
+
+ private:
+  std::vector<Node*> blocks_;
+  std::uint32_t size_ = 0;
+};
+
+// Open addressing with linear probing over 8-byte slots: the node's serial
+// and 32 more bits of its hash, so a probe rarely reads a node that is not
+// the one sought. Interning is the hottest path of model building.
 class InternTable {
  public:
-  InternTable() : slots_(1 << 16) {}
+  InternTable() { allocate(1 << 16); }
 
-  const Node* find(const NodeKey& key, std::uint64_t hash) const {
-    for (std::size_t i = hash & mask(); ; i = (i + 1) & mask()) {
+  const Node* find(const NodeKey& key, std::uint64_t hash, const NodeStore& nodes) const {
+    const std::uint32_t check = static_cast<std::uint32_t>(hash >> 32);
+    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
       const Slot& s = slots_[i];
-      if (!s.node) return nullptr;
-      if (s.hash == hash && same_key(s.node, key)) return s.node;
+      if (s.serial_plus_one == 0) return nullptr;
+      if (s.check == check) {
+        const Node& n = nodes[s.serial_plus_one - 1];
+        if (same_key(&n, key)) return &n;
+      }
     }
   }
-  void insert(const Node* node, std::uint64_t hash) {
-    if (2 * (count_ + 1) > slots_.size()) grow();
-    place(node, hash);
+  // `node` is nodes[node.serial]; grows (rehashing every node) when half full.
+  void insert(const Node& node, std::uint64_t hash, const NodeStore& nodes) {
+    if (2 * (count_ + 1) > capacity_) grow(nodes);
+    place(node.serial, hash);
     ++count_;
   }
 
  private:
   struct Slot {
-    std::uint64_t hash = 0;
-    const Node* node = nullptr;
+    std::uint32_t serial_plus_one;  // 0: empty
+    std::uint32_t check;            // high half of the hash
   };
-  std::size_t mask() const { return slots_.size() - 1; }
-  void place(const Node* node, std::uint64_t hash) {
-    std::size_t i = hash & mask();
-    while (slots_[i].node) i = (i + 1) & mask();
-    slots_[i] = {hash, node};
+  void allocate(std::size_t capacity) {
+    capacity_ = capacity;
+    mask_ = capacity - 1;
+    slots_ = static_cast<Slot*>(allocate_block(capacity * sizeof(Slot)));
   }
-  void grow() {
-    std::vector<Slot> old(slots_.size() * 2);
-    old.swap(slots_);
-    for (const Slot& s : old)
-      if (s.node) place(s.node, s.hash);
+  void place(std::uint32_t serial, std::uint64_t hash) {
+    std::size_t i = hash & mask_;
+    while (slots_[i].serial_plus_one) i = (i + 1) & mask_;
+    slots_[i] = {serial + 1, static_cast<std::uint32_t>(hash >> 32)};
   }
-  std::vector<Slot> slots_;
-  std::size_t count_ = 0;
+  // Rehashes from the nodes themselves, in creation order: the old table is
+  // released first, so the two are never held at once.
+  void grow(const NodeStore& nodes) {
+    free_block(slots_, capacity_ * sizeof(Slot));
+    allocate(capacity_ * 2);
+    for (std::uint32_t serial = 0; serial < count_; ++serial) {
+      const Node& n = nodes[serial];
+      place(serial, hash_of(NodeKey{n.op, n.value, n.symbol, n.args()}));
+    }
+  }
+  Slot* slots_ = nullptr;
+  std::size_t capacity_ = 0, mask_ = 0;
+  std::uint32_t count_ = 0;
 };
 
 struct Pool {
-  std::deque<Node> storage;  // stable addresses; nodes live for the process
+  NodeStore storage;  // stable addresses; nodes live for the process
   InternTable interned;
   std::vector<std::string> symbol_names;
 };
@@ -108,23 +187,25 @@ Pool& pool() {
 }  // namespace
 
 struct NodeStorage {
-  static Node& append(std::deque<Node>& storage) { return storage.emplace_back(Node()); }
+  static Node& append(NodeStore& storage) {
+    return storage.append([](void* memory) { return new (memory) Node(); });
+  }
 };
 
 Expr Node::intern(Op op, double value, SymbolId symbol, std::span<const Expr> args) {
   auto& p = pool();
   NodeKey key{op, value, symbol, args};
   std::uint64_t hash = hash_of(key);
-  if (const Node* existing = p.interned.find(key, hash)) return Expr(existing);
+  if (const Node* existing = p.interned.find(key, hash, p.storage)) return Expr(existing);
+  if (args.size() > 3) internal_error("an expression node takes at most three arguments");
   Node& stored = NodeStorage::append(p.storage);
   stored.op = op;
   stored.value = value;
   stored.symbol = symbol;
-  stored.serial = static_cast<std::uint32_t>(p.storage.size() - 1);
+  stored.serial = p.storage.size() - 1;
   stored.arity = static_cast<std::uint8_t>(args.size());
-  if (args.size() > 3) internal_error("an expression node takes at most three arguments");
   for (std::size_t k = 0; k < args.size(); ++k) stored.args_storage[k] = args[k];
-  p.interned.insert(&stored, hash);
+  p.interned.insert(stored, hash, p.storage);
   return Expr(&stored);
 }
 
@@ -273,6 +354,7 @@ Expr max(const Expr& a, const Expr& b) { return Expr::create(Op::Max, {a, b}); }
 Expr der(const Expr& a) { return Expr::create(Op::Der, {a}); }
 Expr pre(const Expr& a) { return Expr::create(Op::Pre, {a}); }
 Expr no_event(const Expr& a) { return Expr::create(Op::NoEvent, {a}); }
+Expr delay(const Expr& e, const Expr& T) { return Expr::create(Op::Delay, {e, T}); }
 Expr if_then_else(const Expr& c, const Expr& t, const Expr& e) {
   return Expr::create(Op::IfThenElse, {c, t, e});
 }

@@ -134,6 +134,8 @@ Expr max(const Expr& a, const Expr& b);
 Expr der(const Expr& a);
 Expr pre(const Expr& a);
 Expr no_event(const Expr& a);
+// e at time - T; T over parameters, T > 0.
+Expr delay(const Expr& e, const Expr& T);
 Expr if_then_else(const Expr& condition, const Expr& then_value, const Expr& else_value);
 // Relations (named, so that operator< stays free for containers).
 Expr less(const Expr& a, const Expr& b);

@@ -64,7 +64,7 @@ inline double apply_op(Op op, double a, double b = 0.0, double c = 0.0) {
 inline bool is_numeric(Op op) {
   switch (op) {
     case Op::Constant: case Op::Symbol: case Op::Time: case Op::Der: case Op::Pre:
-    case Op::Initial: case Op::Sample: case Op::Edge: case Op::Change:
+    case Op::Initial: case Op::Sample: case Op::Edge: case Op::Change: case Op::Delay:
     case Op::Table1D: case Op::Table2D:  // need their node's table: interpolation.hpp
       return false;
     default:

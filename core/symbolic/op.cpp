@@ -50,6 +50,7 @@ std::string_view function_name(Op op) {
     case Op::Sample: return "sample";
     case Op::Edge: return "edge";
     case Op::Change: return "change";
+    case Op::Delay: return "delay";
     case Op::Table1D: return "table1D";
     case Op::Table2D: return "table2D";
     default: return {};

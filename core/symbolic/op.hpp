@@ -30,6 +30,7 @@ enum class Op : std::uint8_t {
   Sample,     // sample(start, period)
   Edge,       // edge(b)
   Change,     // change(v)
+  Delay,      // delay(e, T): e at time - T (T over parameters); events/partition.cpp
   // interpolation tables (interpolation.hpp): the table id is the node's
   // symbol field, the derivative order its value field
   Table1D,  // (u, segment)

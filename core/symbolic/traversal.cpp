@@ -21,47 +21,27 @@ void append_post_order(const Expr& root, std::unordered_set<const Node*>& visite
   }
 }
 
-namespace {
-// One counter for every traversal, so marks of different traversals never
-// collide; a mark is valid only during the traversal that set it.
+namespace detail {
 std::uint32_t next_epoch() {
   static std::uint32_t epoch = 0;
   return ++epoch;
 }
-}  // namespace
-
-void for_each_node(const Expr& root, const std::function<bool(const Expr&)>& visit) {
-  // A reused stack for the outermost traversal; nested ones (from `visit`) get their own.
-  static std::vector<Expr> shared_stack;
-  static bool in_use = false;
-  std::vector<Expr> own_stack;
-  bool nested = in_use;
-  std::vector<Expr>& stack = nested ? own_stack : shared_stack;
-  in_use = true;
-  stack.clear();
-  const std::uint32_t mark = next_epoch();
-  root.node()->visit_epoch = mark;
-  stack.push_back(root);
-  bool go_on = true;
-  while (!stack.empty() && go_on) {
-    Expr n = stack.back();
-    stack.pop_back();
-    go_on = visit(n);
-    for (std::size_t k = 0; k < n.arity(); ++k) {
-      const Node* child = n.arg(k).node();
-      if (child->visit_epoch != mark) {
-        child->visit_epoch = mark;
-        stack.push_back(n.arg(k));
-      }
-    }
-  }
-  if (!nested) in_use = false;
-}
+}  // namespace detail
 
 Linearized linearize(std::span<const Expr> roots) {
-  const std::uint32_t mark = next_epoch();
   Linearized out;
-  std::vector<std::pair<Expr, std::uint8_t>> stack;
+  linearize_into(roots, out);
+  return out;
+}
+
+void linearize_into(std::span<const Expr> roots, Linearized& out) {
+  out.nodes.clear();
+  out.arguments.clear();
+  out.roots.clear();
+  const std::uint32_t mark = detail::next_epoch();
+  detail::Scratch<std::vector<std::pair<Expr, std::uint8_t>>> scratch;
+  std::vector<std::pair<Expr, std::uint8_t>>& stack = *scratch;
+  stack.clear();
   auto seen = [mark](const Expr& e) { return e.node()->visit_epoch == mark; };
   for (const Expr& root : roots) {
     if (!seen(root)) {
@@ -87,7 +67,6 @@ Linearized linearize(std::span<const Expr> roots) {
     }
     out.roots.push_back(root.node()->visit_position);
   }
-  return out;
 }
 
 std::vector<Expr> post_order(std::span<const Expr> roots) { return linearize(roots).nodes; }

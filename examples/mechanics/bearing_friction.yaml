@@ -2,9 +2,10 @@
 # (Mechanics.Rotational.Components.BearingFriction), driven by an
 # alternating torque 2*sin(pi*t) N.m: it sticks and slips in both directions.
 #
-# Shows: static friction (peak*tau_Coulomb = 1.5 N.m) holding the flywheel
-# while the drive torque is small, sliding against tau_Coulomb + tau_prop*|w|
-# (1 N.m + 0.2 N.m.s/rad*|w|) forward and backward, sticking again whenever the
+# Shows: MSL's friction table tau_pos = [w, tau] rows ([[0, 1], [1, 1.2]]:
+# 1 N.m + 0.2 N.m.s/rad*|w|, extrapolated through its last two rows); static
+# friction (peak*tau_pos(0) = 1.5 N.m) holding the flywheel while the drive
+# torque is small, sliding against tau_pos(|w|) forward and backward, sticking again whenever the
 # speed reaches zero while the torque is below 1.5 N.m.
 #
 # Expected: stuck (w = 0 exactly, bearing.tau = drive torque) until
@@ -21,7 +22,7 @@ components:
   torque: {type: Sine, amplitude: 2, f: 0.5}
   drive: {type: Torque}
   flywheel: {type: Inertia, J: 1}
-  bearing: {type: BearingFriction, tau_Coulomb: 1, tau_prop: 0.2, peak: 1.5}
+  bearing: {type: BearingFriction, tau_pos: [[0, 1], [1, 1.2]], peak: 1.5}
 connections:
   - [torque.y, drive.tau]
   - [drive.flange, flywheel.flange_a]

@@ -3,7 +3,8 @@
 #
 # Shows: the brake's three modes. While f_normalized = 0 the brake is open
 # (mode Free = 2, no torque); when it closes it slides (mode Forward = 1) with
-# the torque cgeo*fn_max*mu_Coulomb against the motion; when the speed reaches
+# the torque cgeo*fn_max*mu_pos(0) against the motion (mu_pos = [[0, 0.5]],
+# MSL's table of [w, mu] rows: here a constant mu); when the speed reaches
 # zero it sticks (mode Stuck = 0, locked) and holds the flywheel.
 #
 # Expected: the motor (10 N.m for t < 2 s) accelerates J = 1 kg.m2 to
@@ -20,7 +21,7 @@ components:
   motorTorque: {type: Step, offset: 10, height: -10, startTime: t_brake}
   motor: {type: Torque}
   flywheel: {type: Inertia, J: 1}
-  brake: {type: Brake, mu_Coulomb: 0.5, cgeo: 0.08, fn_max: 100, peak: 1.1}
+  brake: {type: Brake, mu_pos: [[0, 0.5]], cgeo: 0.08, fn_max: 100, peak: 1.1}
   command: {type: Step, height: 1, startTime: t_brake}
 connections:
   - [motorTorque.y, motor.tau]

@@ -2,7 +2,13 @@
 // time events hit exactly, and the rows around events.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <numbers>
+#include <string>
 #include <vector>
 
 #include "tests/e2e/simulation_run.hpp"
@@ -78,6 +84,81 @@ TEST(SampledPI, SettlesLikeTheContinuousLoopWithOneUpdatePerSample) {
   EXPECT_NEAR(run.table.value_at(1.0, "w"), 1.0, 1e-5);  // integral action: no error left
   // u is held between samples: constant inside each 1 ms period.
   EXPECT_NEAR(run.table.value_at(0.5, "e"), 1.0 - run.table.value_at(0.5, "w"), 1e-3);
+}
+
+// The double that the decimal literal k*10^exponent reads as.
+double decimal(long long k, int exponent) {
+  return std::strtod((std::to_string(k) + "e" + std::to_string(exponent)).c_str(), nullptr);
+}
+
+TEST(SampledPI, SampleInstantsAndOutputRowsThatCoincideShareOneTime) {
+  // Samples every 0.1 s, rows every 0.3 s: they meet at 0.3, 0.6, ... The
+  // sample instant k*Ts is the decimal k/10 (3*0.1 in doubles would be
+  // 0.30000000000000004, a separate instant 5.6e-17 s after the row).
+  auto run = simulate("examples/discrete/sampled_pi.yaml",
+                      {"--set", "Ts=0.1", "--interval", "0.3", "--stop-time", "3", "--event-rows",
+                       "--stats"});
+  ASSERT_EQ(run.cli.exit_status, 0) << run.cli.err;
+  EXPECT_NE(run.cli.err.find("events = 29"), std::string::npos) << run.cli.err;  // 0.1 .. 2.9
+  const CsvTable& table = run.table;
+  std::map<double, int> rows_at;
+  for (std::size_t r = 0; r < table.row_count(); ++r) ++rows_at[table.time(r)];
+  for (int k = 1; k < 30; ++k) {
+    const double t = decimal(k, -1);
+    // Left and right limits of the event, and the grid row where one falls.
+    EXPECT_EQ(rows_at[t], k % 3 == 0 ? 3 : 2) << "t = " << t;
+  }
+  EXPECT_EQ(rows_at.size(), 1u + 29u + 1u);  // t = 0, the 29 instants, t = 3
+}
+
+// examples/switching/half_wave_rectifier_from_zero.yaml against its header.
+TEST(HalfWaveRectifierFromZero, ConductsFromTheStartAndRipplesLikeTheHandCalculation) {
+  constexpr double kV = 10, kOmega = 100 * std::numbers::pi, kRC = 0.1;
+  const double t_off = (std::numbers::pi - std::atan(kOmega * kRC)) / kOmega;
+  const double v_off = kV * std::sin(kOmega * t_off);
+  auto gap = [&](double t) { return v_off * std::exp(-(t - t_off) / kRC) - kV * std::sin(kOmega * t); };
+  double a = 0.02, b = 0.025;  // t_on in the second quarter of the next period
+  for (int k = 0; k < 100; ++k) {
+    const double m = 0.5 * (a + b);
+    (gap(a) * gap(m) <= 0 ? b : a) = m;
+  }
+  const double t_on = a, v_min = kV * std::sin(kOmega * t_on);
+  EXPECT_NEAR(t_off, 5.1013e-3, 1e-7);
+  EXPECT_NEAR(t_on, 23.142e-3, 1e-6);
+
+  auto run = simulate("examples/switching/half_wave_rectifier_from_zero.yaml", {"--event-rows"});
+  ASSERT_EQ(run.cli.exit_status, 0) << run.cli.err;
+  const CsvTable& table = run.table;
+  ASSERT_GT(table.row_count(), 1000u);
+  EXPECT_EQ(table.value(0, "C.v"), 0.0);
+  EXPECT_EQ(table.value(0, "D.off"), 0.0);  // s = 0 exactly: not off
+  // Until the peak C follows the source.
+  double worst = 0;
+  for (std::size_t r = 0; r < table.row_count() && table.time(r) <= 5e-3; ++r)
+    worst = std::max(worst, std::abs(table.value(r, "C.v") - table.value(r, "source.v")));
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_NEAR(table.value_at(1e-3, "C.v"), kV * std::sin(kOmega * 1e-3), 1e-3);
+  // The diode's switching instants: the first change of D.off each way.
+  double first_off = -1, first_on = -1;
+  for (std::size_t r = 1; r < table.row_count(); ++r) {
+    const double before = table.value(r - 1, "D.off"), after = table.value(r, "D.off");
+    if (first_off < 0 && before == 0 && after == 1) first_off = table.time(r);
+    if (first_off > 0 && first_on < 0 && before == 1 && after == 0) first_on = table.time(r);
+  }
+  EXPECT_NEAR(first_off, t_off, 5e-6);
+  EXPECT_NEAR(first_on, t_on, 5e-6);
+  // Peak, trough and ripple.
+  double v_max = -1e9, v_low = 1e9;
+  for (std::size_t r = 0; r < table.row_count(); ++r) {
+    v_max = std::max(v_max, table.value(r, "C.v"));
+    if (table.time(r) > t_off && table.time(r) < 0.025) v_low = std::min(v_low, table.value(r, "C.v"));
+  }
+  EXPECT_NEAR(v_max, kV, 1e-3);
+  EXPECT_NEAR(table.value_at(t_off, "C.v"), v_off, 1e-3);
+  EXPECT_NEAR(v_low, v_min, 0.01);
+  EXPECT_NEAR(v_max - v_low, kV - v_min, 0.01);
+  std::printf("rectifier from 0 V: peak %.5f V, trough %.4f V (hand %.4f V), ripple %.4f V (hand %.4f V)\n",
+              v_max, v_low, v_min, v_max - v_low, kV - v_min);
 }
 
 }  // namespace

@@ -48,6 +48,18 @@ TEST(SpeedProfileTable, TheJumpHasItsLeftAndRightLimitsAtTheExactInstant) {
   }
 }
 
+TEST(SpeedProfileTable, AnotherRouteFileBySetOfTheStringParameter) {
+  auto run = simulate("examples/blocks/speed_profile_table.yaml",
+                      {"--set", "route=" + source_path("examples/blocks/data/speed_profile_short.csv")});
+  ASSERT_EQ(run.cli.exit_status, 0) << run.cli.err;
+  const auto& t = run.table;
+  // 60 s to 50 m/s, 60 s at 50 m/s, 60 s braking: 1500 + 3000 + 1500 m, then at rest.
+  EXPECT_NEAR(t.value_at(60, "distance.y"), 1500, 1e-4);
+  EXPECT_NEAR(t.value_at(180, "distance.y"), 6000, 1e-4);
+  EXPECT_NEAR(t.value_at(660, "distance.y"), 6000, 1e-4);
+  EXPECT_DOUBLE_EQ(t.value_at(300, "profile.y[1]"), 0.0);
+}
+
 TEST(TractionCurve, ConstantEffortPhaseIsUniformAcceleration) {
   auto run = simulate("examples/blocks/traction_curve.yaml");
   ASSERT_EQ(run.cli.exit_status, 0) << run.cli.err;

@@ -28,6 +28,22 @@ int list_command(const std::string& pattern) {
   return 0;
 }
 
+namespace {
+
+// when c then ... elsewhen ... end when; in Modelica syntax.
+void print_when(const model::WhenClause& w, const char* keyword) {
+  std::printf("  %s %s then\n", keyword, symbolic::to_modelica(w.condition).c_str());
+  for (const auto& e : w.equations)
+    std::printf("    %s = %s;\n", symbolic::to_modelica(e.lhs).c_str(), symbolic::to_modelica(e.rhs).c_str());
+  for (const auto& r : w.reinits)
+    std::printf("    reinit(%s, %s);\n", symbolic::to_modelica(r.variable).c_str(),
+                symbolic::to_modelica(r.value).c_str());
+  for (const auto& e : w.elsewhen) print_when(e, "elsewhen");
+  if (std::string(keyword) == "when") std::printf("  end when;\n");
+}
+
+}  // namespace
+
 int info_command(const std::string& type) {
   const auto& registry = model::Registry::global();
   std::string full = type;
@@ -109,6 +125,10 @@ int info_command(const std::string& type) {
     component->collect_equations(eq);
     std::printf("equations:\n");
     for (const auto& e : eq.list())
+      std::printf("  %s = %s;\n", symbolic::to_modelica(e.lhs).c_str(), symbolic::to_modelica(e.rhs).c_str());
+    for (const auto& w : eq.whens()) print_when(w, "when");
+    if (!eq.initial().empty()) std::printf("initial equations:\n");
+    for (const auto& e : eq.initial())
       std::printf("  %s = %s;\n", symbolic::to_modelica(e.lhs).c_str(), symbolic::to_modelica(e.rhs).c_str());
   }
   return 0;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/solve/uniform_times.hpp"
 #include "tests/components/logical/event_simulation.hpp"
 
 namespace causeway::components::testing {
@@ -33,13 +34,13 @@ std::vector<double> instants(double first, double period, double before) {
 // for column `name`: of the rows written at an instant (output grid point,
 // before and after the event, in any order), those followed by a different
 // value there are before the event and belong to the previous interval.
-// Sample instants are first + k*period in floating point (0.1*3 is
-// 0.30000000000000004, after the output grid point 0.3).
+// Sample instants are the decimal first + k*period (solve::UniformTimes: 0.3,
+// not 0.1*3 = 0.30000000000000004), the same double as a grid row there.
 int interval_of(const e2e::CsvTable& table, size_t r, const std::string& name, double first,
                 double period) {
   double t = table.time(r);
   int k = static_cast<int>(std::floor((t - first) / period + 1e-9));
-  double instant = first + k * period;  // as the engine computes it
+  double instant = solve::UniformTimes(first, period).at(k);  // as the engine computes it
   if (t < instant) return k - 1;        // a grid row a rounding error before the instant
   if (t > instant) return k;
   for (size_t later = r + 1; later < table.row_count() && table.time(later) == t; ++later)

@@ -104,7 +104,7 @@ TEST(MassWithStopAndFriction, BreaksAwayAndAcceleratesAgainstCoulombAndViscousFr
   }
   EXPECT_LT(largest_v, 1e-6);
   EXPECT_LT(largest_s, 1e-6);
-  EXPECT_LT(largest_a, 1e-9);
+  EXPECT_LT(largest_a, 1e-7);  // a is algebraic: to the Newton tolerance of the steps
   EXPECT_NEAR(t.value(t.row_count() - 1, "mass.v"), v_inf * (1.0 - std::exp(-2.5)), 1e-6);
   EXPECT_LE(run.events, 4);
 }
@@ -305,8 +305,8 @@ TEST(Brake, ExampleSpinsUpFreeAndBrakesToAStopAtTheAnalyticTime) {
 
 // --- Mechanics.Rotational.Components.BearingFriction ---
 
-TEST(BearingFriction, HoldsUntilThePeakTorqueThenSlidesAgainstTheLinearLaw) {
-  // Drive torque = t on J = 0.5 kg.m2; tau_Coulomb = 2 N.m, peak = 1.5: stuck
+TEST(BearingFriction, HoldsUntilThePeakTorqueThenSlidesAgainstItsTable) {
+  // Drive torque = t on J = 0.5 kg.m2; tau_pos(0) = 2 N.m, peak = 1.5: stuck
   // until t = 3 s; then J*der(w) = t - 2 - 0.25*w, so w = 4*t - 16 + 4*exp(-(t - 3)/2).
   FrictionRun run = simulate("bearing_breakaway");
   const e2e::CsvTable& t = run.table;
@@ -322,7 +322,8 @@ TEST(BearingFriction, HoldsUntilThePeakTorqueThenSlidesAgainstTheLinearLaw) {
       ASSERT_GE(time, 3.0 - 1e-9);
       largest_w = std::max(
           largest_w, std::fabs(w - (4.0 * time - 16.0 + 4.0 * std::exp(-(time - 3.0) / 2.0))));
-      ASSERT_NEAR(t.value(r, "bearing.tau"), 2.0 + 0.25 * w, 1e-9) << "t = " << time;
+      // tau is an algebraic unknown: the law holds to the Newton tolerance.
+      ASSERT_NEAR(t.value(r, "bearing.tau"), 2.0 + 0.25 * w, 1e-8) << "t = " << time;
     }
   }
   EXPECT_LT(largest_w, 1e-6);

@@ -27,6 +27,24 @@ TEST(KluSolver, SolvesAndRefactorsWithNewValues) {
   EXPECT_NEAR(rhs[1], 5, 1e-14);
 }
 
+TEST(KluSolver, NewPivotsOnRequestAndZeroPivotReported) {
+  KluSolver lu(dense_pattern(2));
+  std::vector<double> values = {1, 1e-12, 1e-12, 1};  // pivots on the diagonal
+  ASSERT_TRUE(lu.factor(values.data()));
+  // After a switching the diagonal is tiny: reusing its pivots would lose
+  // every digit, new ones solve exactly.
+  values = {1e-12, 1, 1, 1e-12};
+  ASSERT_TRUE(lu.factor_with_new_pivots(values.data()));
+  std::vector<double> rhs = {3, 2};  // x = (2, 3) up to 1e-12
+  lu.solve(rhs.data());
+  EXPECT_NEAR(rhs[0], 2, 1e-11);
+  EXPECT_NEAR(rhs[1], 3, 1e-11);
+  EXPECT_FALSE(lu.zero_pivot());
+  values = {1, 2, 2, 4};  // rank 1
+  EXPECT_FALSE(lu.factor_with_new_pivots(values.data()));
+  EXPECT_TRUE(lu.zero_pivot() || lu.rcond() < KluSolver::kSingularRcond);
+}
+
 TEST(KluSolver, ReportsSingularMatrixAndItsColumn) {
   KluSolver lu(dense_pattern(3));
   // Column 2 equals column 0 + column 1.

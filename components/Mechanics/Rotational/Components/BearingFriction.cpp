@@ -5,12 +5,10 @@
 namespace causeway::components::rotational {
 
 BearingFriction::BearingFriction()
-    : tau_Coulomb(parameter("tau_Coulomb", "N.m", 1.0,
-                            "Sliding friction torque at w = 0 (MSL: tau_pos[1, 2])")),
-      tau_prop(parameter("tau_prop", "N.m.s/rad", 0.0,
-                         "Velocity dependent friction: tau_pos(w) = tau_Coulomb + tau_prop*w")),
+    : tau_pos(matrix_parameter("tau_pos", "", {{0.0, 1.0}},
+                               "[w,tau] Positive sliding friction characteristic (w>=0)")),
       peak(parameter("peak", "", 1.0,
-                     "Peak for maximum friction torque at w==0 (tau0_max = peak*tau_Coulomb)")),
+                     "Peak for maximum friction torque at w==0 (tau0_max = peak*tau_pos(0))")),
       friction_(*this, mechanics::FrictionDomain::rotational()) {
   phi = variable("phi", "rad",
                  {.description = "Angle between shaft flanges (flange_a, flange_b) and support"});
@@ -23,9 +21,15 @@ BearingFriction::BearingFriction()
                                        "(> 0, if heat is flowing out of component)"});
 }
 
+void BearingFriction::configure(const model::ParameterEvaluator& value) {
+  characteristic_.configure(tau_pos, value, where());
+}
+
 void BearingFriction::equations(model::Equations& eq) const {
   const mechanics::FrictionModes& f = friction_;
-  eq.add(f.tau0 == tau_Coulomb);
+  const int table = characteristic_.register_table(path() + ".tau_pos");
+  auto tau_pos_at = [table](const model::Expr& w) { return symbolic::table_lookup(table, w); };
+  eq.add(f.tau0 == tau_pos_at(0.0));
   eq.add(f.tau0_max == peak * f.tau0);
   eq.add(f.free == 0.0);
   eq.add(phi == flange_a.phi);  // phi_support = 0 (useSupport = false)
@@ -35,15 +39,15 @@ void BearingFriction::equations(model::Equations& eq) const {
   eq.add(f.w_relfric == w);
   eq.add(f.a_relfric == a);
   eq.add(flange_a.tau + flange_b.tau - tau == 0.0);
-  const model::Expr forward = tau_Coulomb + tau_prop * w;      // tau_pos(w)
-  const model::Expr backward = -(tau_Coulomb - tau_prop * w);  // -tau_pos(-w)
+  const model::Expr forward = tau_pos_at(w);    // tau_pos(w)
+  const model::Expr backward = -tau_pos_at(-w);  // -tau_pos(-w)
   eq.add(tau == f.friction(forward, backward, forward, backward));
   eq.add(lossPower == tau * f.w_relfric);
   f.equations(eq);
 }
 
 CAUSEWAY_COMPONENT(BearingFriction, "Mechanics.Rotational.Components.BearingFriction",
-                   "Coulomb friction in bearings with stick/slip: tau = tau_Coulomb + "
-                   "tau_prop*|w| against the motion, stuck until |tau| > peak*tau_Coulomb");
+                   "Coulomb friction in bearings with stick/slip: tau = tau_pos(|w|) against "
+                   "the motion, stuck until |tau| > peak*tau_pos(0)");
 
 }  // namespace causeway::components::rotational

@@ -7,13 +7,9 @@
 namespace causeway::components::rotational {
 
 Brake::Brake()
-    : mu_Coulomb(parameter("mu_Coulomb", "", 0.5,
-                           "Sliding friction coefficient at w = 0 (MSL: mu_pos[1, 2])")),
-      mu_prop(parameter("mu_prop", "s/rad", 0.0,
-                        "Velocity dependent friction coefficient: mu_pos(w) = mu_Coulomb + "
-                        "mu_prop*w (w >= 0)")),
-      peak(parameter("peak", "", 1.0,
-                     "Peak for maximum value of mu at w==0 (mu0_max = peak*mu_Coulomb)")),
+    : mu_pos(matrix_parameter("mu_pos", "", {{0.0, 0.5}},
+                              "[w,mu] Positive sliding friction coefficient (w_rel>=0)")),
+      peak(parameter("peak", "", 1.0, "Peak for maximum value of mu at w==0 (mu0_max = peak*mu_pos(0))")),
       cgeo(parameter("cgeo", "m", 1.0,
                      "Geometry constant containing friction distribution assumption")),
       fn_max(parameter("fn_max", "N", 1.0, "Maximum normal force")),
@@ -34,9 +30,15 @@ Brake::Brake()
       "Normalized force signal 0..1 (normal force = fn_max*f_normalized; brake is active if > 0)");
 }
 
+void Brake::configure(const model::ParameterEvaluator& value) {
+  characteristic_.configure(mu_pos, value, where());
+}
+
 void Brake::equations(model::Equations& eq) const {
   const mechanics::FrictionModes& f = friction_;
-  eq.add(mu0 == mu_Coulomb);
+  const int table = characteristic_.register_table(path() + ".mu_pos");
+  auto mu_pos_at = [table](const model::Expr& w) { return symbolic::table_lookup(table, w); };
+  eq.add(mu0 == mu_pos_at(0.0));
   eq.add(phi == flange_a.phi);  // phi_support = 0 (useSupport = false)
   eq.add(flange_b.phi == flange_a.phi);
   eq.add(w == der(phi));
@@ -48,15 +50,15 @@ void Brake::equations(model::Equations& eq) const {
   eq.add(f.tau0 == mu0 * cgeo * fn);
   eq.add(f.tau0_max == peak * f.tau0);
   eq.add(f.free == less_equal(fn, 0.0));
-  const model::Expr forward = cgeo * fn * (mu_Coulomb + mu_prop * w);    // cgeo*fn*mu_pos(w)
-  const model::Expr backward = -cgeo * fn * (mu_Coulomb - mu_prop * w);  // -cgeo*fn*mu_pos(-w)
+  const model::Expr forward = cgeo * fn * mu_pos_at(w);     // cgeo*fn*mu_pos(w)
+  const model::Expr backward = -cgeo * fn * mu_pos_at(-w);  // -cgeo*fn*mu_pos(-w)
   eq.add(tau == f.friction(forward, backward, forward, backward));
   eq.add(lossPower == tau * f.w_relfric);
   f.equations(eq);
 }
 
 CAUSEWAY_COMPONENT(Brake, "Mechanics.Rotational.Components.Brake",
-                   "Brake with stick/slip: tau = cgeo*fn*(mu_Coulomb + mu_prop*|w|) against the "
-                   "motion, fn = fn_max*f_normalized, stuck until |tau| > peak*tau0");
+                   "Brake with stick/slip: tau = cgeo*fn*mu_pos(|w|) against the motion, "
+                   "fn = fn_max*f_normalized, stuck until |tau| > peak*tau0");
 
 }  // namespace causeway::components::rotational

@@ -4,9 +4,8 @@
 // events (friction_modes.hpp: MSL's Rotational.Interfaces.PartialFriction).
 //   connectors  flange_a, flange_b (Flange_a, Flange_b);
 //               f_normalized (RealInput) normalized normal force 0..1
-//   parameters  mu_Coulomb         = 0.5   sliding friction coefficient at w = 0
-//               mu_prop    [s/rad] = 0     mu_pos(w) = mu_Coulomb + mu_prop*w (w >= 0)
-//               peak               = 1     mu0_max = peak*mu_Coulomb (peak >= 1)
+//   parameters  mu_pos[:, 2] = [0, 0.5]  [w, mu] friction coefficient for w >= 0
+//               peak               = 1     mu0_max = peak*mu_pos(0) (peak >= 1)
 //               cgeo       [m]     = 1     geometry constant (N*(r_o + r_i)/2 for N plates)
 //               fn_max     [N]     = 1     maximum normal force
 //               w_small    [rad/s] = 1e10  (PartialFriction)
@@ -14,7 +13,7 @@
 //               mu0 friction coefficient for w = 0, fn [N] normal force, lossPower [W];
 //               PartialFriction's w_relfric, a_relfric, tau0, tau0_max, free, sa,
 //               startForward, startBackward, locked, mode
-//   equations   mu0 = mu_pos(0) = mu_Coulomb
+//   equations   mu0 = mu_pos(0)
 //               phi = flange_a.phi;  flange_b.phi = flange_a.phi;  w = der(phi);  a = der(w)
 //               w_relfric = w;  a_relfric = a;  flange_a.tau + flange_b.tau - tau = 0
 //               fn = fn_max*f_normalized;  tau0 = mu0*cgeo*fn;  tau0_max = peak*tau0
@@ -23,15 +22,13 @@
 //                       if startForward or (not startBackward and pre(mode) == Forward)
 //                       then mu_pos(w) else -mu_pos(-w))
 //               lossPower = tau*w_relfric;  and PartialFriction's (friction_modes.hpp)
-// Differs from MSL: MSL gives the friction coefficient as a table
-// mu_pos[:, 2] = [w, mu] (default [0, 0.5]) interpolated linearly; here it is
-// the straight line mu_pos(w) = mu_Coulomb + mu_prop*w (the defaults are MSL's
-// default table; a two-point table [0, mu_Coulomb; 1, mu_Coulomb + mu_prop] is
-// this law, as MSL extrapolates through the last two points).
-// A spinning shaft braked with f_normalized = 1 and mu_prop = 0 decelerates
-// at mu_Coulomb*cgeo*fn_max/J and stops for good at J*w0/(mu_Coulomb*cgeo*fn_max)
+// mu_pos is interpolated linearly and extrapolated through its last two rows
+// (Modelica.Math.tempInterpol1; sliding_characteristic.hpp).
+// A spinning shaft braked with f_normalized = 1 and a constant mu decelerates
+// at mu*cgeo*fn_max/J and stops for good at J*w0/(mu*cgeo*fn_max)
 // (as long as the other torques stay below peak*tau0).
 #include "components/Mechanics/Rotational/Components/friction_modes.hpp"
+#include "components/Mechanics/Rotational/Components/sliding_characteristic.hpp"
 #include "domains/mechanics/rotational/PartialTwoFlangesAndSupport.hpp"
 
 namespace causeway::components::rotational {
@@ -39,10 +36,13 @@ namespace causeway::components::rotational {
 class Brake : public domains::rotational::PartialElementaryTwoFlangesAndSupport2 {
  public:
   Brake();
+  void configure(const model::ParameterEvaluator& value) override;
   void equations(model::Equations& eq) const override;
 
  private:
-  model::Expr mu_Coulomb, mu_prop, peak, cgeo, fn_max;
+  const model::ArrayParameter& mu_pos;
+  model::Expr peak, cgeo, fn_max;
+  SlidingCharacteristic characteristic_;
   mechanics::FrictionModes friction_;
   model::Expr phi, tau, w, a, mu0, fn, lossPower, f_normalized;
 };

@@ -1,7 +1,7 @@
 # A torque ramp tau = 1 N.m/s * t on an inertia (J = 0.5 kg.m2) in a bearing
-# with tau_Coulomb = 2 N.m, peak = 1.5: stuck until the torque reaches
-# peak*tau_Coulomb = 3 N.m at t = 3 s, then sliding against
-# tau_Coulomb + tau_prop*w (tau_prop = 0.25 N.m.s/rad):
+# with tau_pos = [[0, 2], [4, 3]] (2 N.m + 0.25 N.m.s/rad*w), peak = 1.5:
+# stuck until the torque reaches peak*tau_pos(0) = 3 N.m at t = 3 s, then
+# sliding against tau_pos(w) = 2 + 0.25*w:
 #   J*der(w) = t - 2 - 0.25*w,  w(3) = 0.
 model: BearingBreakaway
 uses: [Mechanics.Rotational.Components, Mechanics.Rotational.Sources, Blocks.Sources]
@@ -9,7 +9,7 @@ components:
   ramp: {type: Ramp, height: 10, duration: 10}
   drive: {type: Torque}
   inertia: {type: Inertia, J: 0.5}
-  bearing: {type: BearingFriction, tau_Coulomb: 2, tau_prop: 0.25, peak: 1.5}
+  bearing: {type: BearingFriction, tau_pos: [[0, 2], [4, 3]], peak: 1.5}
 connections:
   - [ramp.y, drive.tau]
   - [drive.flange, inertia.flange_a]

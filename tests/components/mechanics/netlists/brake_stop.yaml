@@ -9,7 +9,7 @@ parameters:
   w0: {value: 10, unit: rad/s, description: initial speed}
 components:
   inertia: {type: Inertia, J: 2}
-  brake: {type: Brake, mu_Coulomb: 0.4, cgeo: 0.1, fn_max: 100, peak: 1.2}
+  brake: {type: Brake, mu_pos: [[0, 0.4]], cgeo: 0.1, fn_max: 100, peak: 1.2}
   command: {type: Step, height: 1, startTime: 1}
 connections:
   - [inertia.flange_b, brake.flange_a]
