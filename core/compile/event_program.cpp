@@ -319,6 +319,13 @@ bool EventProgram::iterate(double t, double* y, const double* yp) {
       values_[pre] = values_[of];
     }
     if (!pre_changed) return true;
+    if (one_round_) {
+      // Modelica 8.6 solves the continuous and discrete equations together
+      // before pre() moves on: let the solver re-solve the continuous part
+      // at the new discrete values, then continue (relations_changed()).
+      pending_round_ = true;
+      return true;
+    }
   }
   return false;
 }
@@ -372,27 +379,50 @@ void EventProgram::initialize(double t, double* y, const double* yp) {
 }
 
 void EventProgram::handle_event(double t, double* y, const double* yp, const int* roots_found) {
-  // The step that found this event went past it: its end is not history.
-  delays_.truncate_after(t);
-  record_right_limit_ = true;
-  // Left limits for pre() of continuous variables.
-  run(round_tape_, round_memory_, t, y, yp);
-  const auto& out = round_tape_.outputs();
-  for (const auto& [pre, output] : continuous_pre_) values_[pre] = round_memory_[out[output]];
-  for (const auto& [pre, of] : discrete_pre_) values_[pre] = values_[of];
-  tables_.set(t, values_.data() + segment_offset_);
-  update_conditions(t, y, yp, roots_found, false);
-  for (std::size_t s = 0; s < sample_times_.size(); ++s)
-    values_[sample_offset_ + s] = sample_instant(s, t) ? 1.0 : 0.0;
-  if (!iterate(t, y, yp)) {
+  // A further round of the same event, after the continuous part was solved
+  // at the discrete values of the round before: pre() of continuous
+  // variables keeps the left limits, sample() and when edges are spent.
+  const bool continuing = pending_round_ && t == event_time_;
+  pending_round_ = false;
+  event_time_ = t;
+  if (!continuing) {
+    // The step that found this event went past it: its end is not history.
+    delays_.truncate_after(t);
+    record_right_limit_ = true;
+    // Left limits for pre() of continuous variables.
+    run(round_tape_, round_memory_, t, y, yp);
+    const auto& out = round_tape_.outputs();
+    for (const auto& [pre, output] : continuous_pre_) values_[pre] = round_memory_[out[output]];
+    rounds_at_event_ = 0;
+  } else if (++rounds_at_event_ > kMaxIterations) {
     std::string names;
     for (const auto& v : form_.hybrid.variables) names += (names.empty() ? "" : ", ") + v.name;
     throw solve::SolverError(t, "the event iteration does not settle (discrete variables: " + names + ")");
   }
-  settle_when_memory(t, y, yp);
+  for (const auto& [pre, of] : discrete_pre_) values_[pre] = values_[of];
+  tables_.set(t, values_.data() + segment_offset_);
+  update_conditions(t, y, yp, roots_found, false);
+  if (!continuing)
+    for (std::size_t s = 0; s < sample_times_.size(); ++s)
+      values_[sample_offset_ + s] = sample_instant(s, t) ? 1.0 : 0.0;
+  one_round_ = true;
+  bool settled = iterate(t, y, yp);
+  one_round_ = false;
+  if (!settled) {
+    std::string names;
+    for (const auto& v : form_.hybrid.variables) names += (names.empty() ? "" : ", ") + v.name;
+    throw solve::SolverError(t, "the event iteration does not settle (discrete variables: " + names + ")");
+  }
+  // The event goes on after the continuous solve: when edges and sample()
+  // stay as they are until its last round.
+  if (!pending_round_) settle_when_memory(t, y, yp);
 }
 
 bool EventProgram::relations_changed(double t, const double* y, const double* yp) {
+  if (pending_round_) {  // pre() moved on: another round after the continuous solve
+    last_changed_ = -1;
+    return true;
+  }
   std::vector<double> ahead;
   extrapolated_g(t, y, yp, ahead);
   run(g_tape_, g_memory_, t, y, yp);
@@ -410,7 +440,9 @@ bool EventProgram::relations_changed(double t, const double* y, const double* yp
 }
 
 std::string EventProgram::changed_relation() const {
-  return last_changed_ < 0 ? std::string() : describe_condition(last_changed_);
+  if (last_changed_ < 0)
+    return pending_round_ ? std::string("the discrete equations (their pre() values keep changing)") : std::string();
+  return describe_condition(last_changed_);
 }
 
 }  // namespace causeway::compile

@@ -105,6 +105,11 @@ class EventProgram {
   std::vector<std::pair<std::size_t, std::size_t>> discrete_pre_;    // pre index, value index
   std::vector<double> round_outputs_;
   int last_changed_ = -1;  // condition index, for messages
+  // The event iteration, one pre() round per call of handle_event.
+  bool one_round_ = false;
+  bool pending_round_ = false;  // pre() changed: the event needs another round
+  double event_time_ = std::numeric_limits<double>::quiet_NaN();
+  int rounds_at_event_ = 0;
 };
 
 }  // namespace causeway::compile

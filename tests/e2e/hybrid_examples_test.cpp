@@ -163,3 +163,19 @@ TEST(HalfWaveRectifierFromZero, ConductsFromTheStartAndRipplesLikeTheHandCalcula
 
 }  // namespace
 }  // namespace causeway::e2e
+
+namespace causeway::e2e {
+namespace {
+
+TEST(EventIteration, EachRoundSeesTheContinuousSolutionOfTheRoundBefore) {
+  auto run = simulate("tests/e2e/netlists/event_rounds.yaml");
+  ASSERT_EQ(run.cli.exit_status, 0) << run.cli.err;
+  const auto& t = run.table;
+  EXPECT_EQ(t.value_at(0.25, "n"), 0.0);
+  EXPECT_NEAR(t.value_at(0.5, "y"), 1.0, 1e-9);
+  EXPECT_EQ(t.value_at(0.5, "n"), 10.0);  // not 20: y was solved before the second round
+  EXPECT_EQ(t.value_at(1.0, "n"), 10.0);
+}
+
+}  // namespace
+}  // namespace causeway::e2e
