@@ -20,6 +20,7 @@
 #include "core/netlist/to_symbolic.hpp"
 #include "core/netlist/units.hpp"
 #include "core/netlist/value.hpp"
+#include "core/symbolic/print.hpp"
 
 namespace causeway::instantiate {
 namespace {
@@ -315,6 +316,7 @@ class Instantiator {
   void configure(Component& c) {
     if (!configured_.insert(&c).second) return;
     register_parameters(c);
+    check_enumerations(c);
     try {
       c.configure([this, &c](const Expr& e) { return parameters_.evaluate(e, c.where()); });
     } catch (const ModelError& error) {
@@ -322,6 +324,21 @@ class Instantiator {
       throw ModelError(error.message(), c.where(), c.path());  // at the component's declaration
     }
     register_parameters(c);
+  }
+
+  // An enumeration given as a number (or an expression) must be one of its
+  // literals' indices: components switch on them.
+  void check_enumerations(Component& c) {
+    for (const auto& p : c.parameters()) {
+      if (p->literals.empty()) continue;
+      double v = parameters_.evaluate(p->binding, p->where);
+      if (v == std::floor(v) && v >= 1 && v <= static_cast<double>(p->literals.size())) continue;
+      std::string valid;
+      for (std::size_t k = 0; k < p->literals.size(); ++k)
+        valid += (k ? ", " : "") + p->literals[k] + " (" + std::to_string(k + 1) + ")";
+      throw ModelError("'" + p->name + "' = " + symbolic::format_number(v) + " is not one of its values: " + valid,
+                       p->where.known() ? p->where : c.where(), c.path());
+    }
   }
 
   // A list (vector), a list of lists (matrix), a scalar (a vector of one) or
@@ -402,7 +419,8 @@ class Instantiator {
   // Library components declare parameters in their constructors: make them
   // known for numeric evaluation (once per component).
   void register_parameters(Component& c) {
-    std::vector<Component*> stack{&c};
+    std::vector<Component*>& stack = register_stack_;  // called for every component: reused
+    stack.assign(1, &c);
     while (!stack.empty()) {
       Component* x = stack.back();
       stack.pop_back();
@@ -684,6 +702,7 @@ class Instantiator {
   ParameterTable parameters_;
   std::map<std::pair<const ValueSyntax*, std::string>, netlist::ExprNodePtr> parsed_;
   std::unordered_set<const Component*> configured_;
+  std::vector<Component*> register_stack_;
   std::unordered_map<TypeKey, ResolvedType, TypeKeyHash> types_;
   std::deque<ResolvedType> uncached_;
 };

@@ -19,7 +19,7 @@ const char* const kCorpusCases[] = {
     "undeclared_variable",    "incompatible_connectors", "finite_time_blowup",
     "relay_chattering",       "table_file_ragged",       "table_file_missing",
     "unknown_enumeration_literal", "table_not_ascending", "matrix_for_vector",
-    "delay_time_not_parameter",
+    "delay_time_not_parameter", "enumeration_out_of_range",
 };
 
 std::string corpus_file(const std::string& name) {

@@ -4,6 +4,7 @@
 
 #include "core/common/error.hpp"
 #include "core/model/table_file.hpp"
+#include "core/symbolic/print.hpp"
 #include "domains/blocks/RealSignal.hpp"
 
 namespace causeway::components::blocks {
@@ -49,7 +50,7 @@ std::vector<std::size_t> TableBlock::output_columns(const model::ParameterEvalua
     for (std::size_t k = 0; k < columns_->size(); ++k) {
       double c = value((*columns_)[k]);
       if (c != std::floor(c) || c < 2 || c > static_cast<double>(table_columns))
-        throw ModelError("columns[" + std::to_string(k + 1) + "] = " + std::to_string(c) +
+        throw ModelError("columns[" + std::to_string(k + 1) + "] = " + symbolic::format_number(c) +
                              " is not a column of the table (2.." + std::to_string(table_columns) + ")",
                          columns_->where.known() ? columns_->where : where(), path());
       result.push_back(static_cast<std::size_t>(c));
