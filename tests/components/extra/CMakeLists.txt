@@ -2,7 +2,7 @@
 # through the pipeline against hand calculations.
 causeway_test(extra_component_tests
   SOURCES extra_test.cpp
-          ${PROJECT_SOURCE_DIR}/tests/components/switching/switching_simulation.cpp
+          ${PROJECT_SOURCE_DIR}/tests/components/netlist_run.cpp
           ${PROJECT_SOURCE_DIR}/tests/components/component_harness.cpp
           ${PROJECT_SOURCE_DIR}/tests/e2e/csv_table.cpp
   DEPENDS causeway_pipeline causeway_components causeway_domains)

@@ -4,6 +4,7 @@
 causeway_test(logical_component_tests
   SOURCES event_simulation.cpp logical_test.cpp discrete_test.cpp
           ${PROJECT_SOURCE_DIR}/tests/components/component_harness.cpp
+          ${PROJECT_SOURCE_DIR}/tests/components/netlist_run.cpp
           ${PROJECT_SOURCE_DIR}/tests/e2e/csv_table.cpp
   DEPENDS causeway_pipeline causeway_components causeway_domains)
 target_compile_definitions(logical_component_tests PRIVATE CAUSEWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

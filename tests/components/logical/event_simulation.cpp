@@ -2,28 +2,15 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include <utility>
 
-#include "core/pipeline/pipeline.hpp"
+#include "tests/components/netlist_run.hpp"
 
 namespace causeway::components::testing {
 
 EventRun simulate_with_event_rows(const std::string& relative_path) {
-  namespace fs = std::filesystem;
-  const fs::path netlist = fs::path(CAUSEWAY_SOURCE_DIR) / relative_path;
-  const fs::path result =
-      fs::temp_directory_path() /
-      ("causeway_logical_" + netlist.stem().string() + "_" +
-       std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".csv");
-  pipeline::BuiltModel model = pipeline::build_model(netlist.string(), {});
-  pipeline::SimulationOptions options;
-  options.output_file = result.string();
-  options.progress = false;
-  options.event_rows = true;
-  pipeline::SimulationResult outcome = pipeline::simulate(model, options);
-  EventRun run{e2e::CsvTable::read(result), static_cast<int>(outcome.events)};
-  fs::remove(result);
-  return run;
+  NetlistRun run = run_netlist(relative_path, /*event_rows=*/true);
+  return {std::move(run.table), static_cast<int>(run.result.events)};
 }
 
 std::vector<double> switching_times(const e2e::CsvTable& table, const std::string& name) {

@@ -5,8 +5,9 @@
 causeway_test(mechanics_component_tests
   SOURCES translational_test.cpp translational_sources_test.cpp rotational_test.cpp
           friction_test.cpp
-          machines_test.cpp physics_test.cpp mechanics_run.cpp
+          machines_test.cpp physics_test.cpp
           ${PROJECT_SOURCE_DIR}/tests/components/component_harness.cpp
+          ${PROJECT_SOURCE_DIR}/tests/components/netlist_run.cpp
           ${PROJECT_SOURCE_DIR}/tests/e2e/csv_table.cpp
   DEPENDS causeway_pipeline causeway_components causeway_domains)
 target_compile_definitions(mechanics_component_tests PRIVATE CAUSEWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

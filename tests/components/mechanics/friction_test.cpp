@@ -14,6 +14,7 @@
 
 #include "core/instantiate/instance.hpp"
 #include "core/pipeline/pipeline.hpp"
+#include "tests/components/netlist_run.hpp"
 #include "tests/e2e/csv_table.hpp"
 
 namespace causeway::components::testing {
@@ -27,20 +28,8 @@ struct FrictionRun {
 // Simulates CAUSEWAY_SOURCE_DIR/`relative_path` with event rows.
 FrictionRun simulate_path(const std::string& relative_path,
                           const std::vector<instantiate::ParameterOverride>& overrides = {}) {
-  namespace fs = std::filesystem;
-  const fs::path netlist = fs::path(CAUSEWAY_SOURCE_DIR) / relative_path;
-  const fs::path output =
-      fs::temp_directory_path() /
-      ("causeway_friction_" + netlist.stem().string() + "_" + std::to_string(::getpid()) + ".csv");
-  pipeline::BuiltModel model = pipeline::build_model(netlist.string(), overrides);
-  pipeline::SimulationOptions options;
-  options.output_file = output.string();
-  options.progress = false;
-  options.event_rows = true;
-  pipeline::SimulationResult result = pipeline::simulate(model, options);
-  FrictionRun run{e2e::CsvTable::read(output), static_cast<long>(result.events)};
-  fs::remove(output);
-  return run;
+  NetlistRun run = run_netlist(relative_path, /*event_rows=*/true, overrides);
+  return {std::move(run.table), static_cast<long>(run.result.events)};
 }
 
 // A netlist of tests/components/mechanics/netlists by its stem.

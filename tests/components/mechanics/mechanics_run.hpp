@@ -1,14 +1,11 @@
 #pragma once
-// Runs a netlist of the source tree through pipeline::build_model and
-// pipeline::simulate into a temporary CSV and reads the result back, for the
-// end-to-end physics tests of the mechanical components.
+// Mechanics netlists through the shared netlist runner (netlist_run.hpp).
 #include <string>
 
-#include "tests/e2e/csv_table.hpp"
+#include "tests/components/netlist_run.hpp"
 
 namespace causeway::components::testing {
 
-// Simulates CAUSEWAY_SOURCE_DIR/`netlist` (a path relative to the source tree).
-e2e::CsvTable simulate_netlist(const std::string& netlist);
+inline e2e::CsvTable simulate_netlist(const std::string& netlist) { return run_netlist(netlist).table; }
 
 }  // namespace causeway::components::testing

@@ -3,10 +3,11 @@
 # (ComponentHarness) and event-driven circuits simulated through the pipeline
 # against hand calculations.
 causeway_test(switching_component_tests
-  SOURCES ideal_test.cpp sources_test.cpp switching_simulation.cpp pulse_pwm_test.cpp
+  SOURCES ideal_test.cpp sources_test.cpp pulse_pwm_test.cpp
           rectifier_test.cpp buck_test.cpp opamp_test.cpp trapezoid_voltage_test.cpp
           interleaved_pwm_test.cpp
           ${PROJECT_SOURCE_DIR}/tests/components/component_harness.cpp
+          ${PROJECT_SOURCE_DIR}/tests/components/netlist_run.cpp
           ${PROJECT_SOURCE_DIR}/tests/e2e/csv_table.cpp
   DEPENDS causeway_pipeline causeway_components causeway_domains)
 target_compile_definitions(switching_component_tests PRIVATE CAUSEWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

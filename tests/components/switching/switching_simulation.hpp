@@ -1,10 +1,10 @@
 #pragma once
-// Runs a netlist of the source tree through the pipeline into a temporary
-// CSV and reads it back, with the event count of the run.
+// Switching circuits through the shared netlist runner (netlist_run.hpp),
+// with the number of events.
 #include <string>
+#include <utility>
 
-#include "core/pipeline/pipeline.hpp"
-#include "tests/e2e/csv_table.hpp"
+#include "tests/components/netlist_run.hpp"
 
 namespace causeway::components::testing {
 
@@ -13,7 +13,9 @@ struct SwitchingRun {
   long events = 0;
 };
 
-// `relative_path` from the source root, e.g. "examples/switching/buck_converter.yaml".
-SwitchingRun simulate_switching(const std::string& relative_path, bool event_rows = false);
+inline SwitchingRun simulate_switching(const std::string& relative_path, bool event_rows = false) {
+  NetlistRun run = run_netlist(relative_path, event_rows);
+  return {std::move(run.table), static_cast<long>(run.result.events)};
+}
 
 }  // namespace causeway::components::testing
