@@ -96,7 +96,7 @@ TEST(HeatingResistorExample, ElectricalEnergyIsStoredOrConductedAway) {
     double stored = kC * (table.value(k, "C.T") - table.value(0, "C.T"));
     ASSERT_NEAR(stored + conducted, electrical, 1e-4 * electrical) << "t = " << table.time(k);
   }
-  EXPECT_NEAR(electrical, table.integral("R.LossPower"), 1e-9 * electrical);
+  EXPECT_NEAR(electrical, integral(table, "R.LossPower"), 1e-9 * electrical);
   // Over 600 s most of the energy left through the conductor.
   EXPECT_GT(conducted, 0.9 * electrical);
 }

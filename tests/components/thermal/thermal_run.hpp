@@ -1,31 +1,22 @@
 #pragma once
-// Runs a netlist of the source tree through pipeline::build_model and
-// pipeline::simulate into a temporary CSV and reads the result back, for the
-// end-to-end physics tests of the thermal components.
+// Thermal netlists through the shared netlist runner (netlist_run.hpp), and
+// the time integral of a result column (energy from power).
 #include <string>
-#include <vector>
+
+#include "tests/components/netlist_run.hpp"
 
 namespace causeway::components::testing {
 
-class ResultTable {
- public:
-  const std::vector<std::string>& names() const { return names_; }
-  std::size_t row_count() const { return rows_.size(); }
-  double time(std::size_t row) const { return rows_[row][0]; }
-  // The value of column `name` in row `row`; throws std::out_of_range for an unknown name.
-  double value(std::size_t row, const std::string& name) const;
-  // Trapezoidal integral of column `name` over all rows.
-  double integral(const std::string& name) const;
+using ResultTable = e2e::CsvTable;
 
-  static ResultTable read(const std::string& csv_path);
+inline ResultTable simulate_netlist(const std::string& netlist) { return run_netlist(netlist).table; }
 
- private:
-  std::vector<std::string> names_;
-  std::vector<std::vector<double>> rows_;
-};
-
-// Simulates CAUSEWAY_SOURCE_DIR/`netlist` (a path relative to the source
-// tree) and returns its result table.
-ResultTable simulate_netlist(const std::string& netlist);
+// Trapezoidal integral of column `name` over all rows.
+inline double integral(const ResultTable& table, const std::string& name) {
+  double sum = 0.0;
+  for (std::size_t k = 1; k < table.row_count(); ++k)
+    sum += 0.5 * (table.time(k) - table.time(k - 1)) * (table.value(k, name) + table.value(k - 1, name));
+  return sum;
+}
 
 }  // namespace causeway::components::testing
