@@ -24,10 +24,10 @@ namespace {
 bool safe_divisor(const WorkingSystem& system, const Expr& coefficient) {
   // Only parameters: a discrete symbol (a relation's value) may switch the
   // coefficient to zero at an event.
-  if (coefficient.is_constant()) return std::isfinite(coefficient.value()) && std::abs(coefficient.value()) > 1e-300;
   bool parameters_only = true;
   symbolic::for_each_node(coefficient, [&](const Expr& n) {
-    parameters_only = n.is_symbol() ? system.parameter_values.contains(n.symbol_id()) : n.op() != symbolic::Op::Time;
+    parameters_only = n.is_symbol() ? system.parameter_values.contains(n.symbol_id())
+                                    : n.op() != symbolic::Op::Time;
     return parameters_only;
   });
   if (!parameters_only) return false;

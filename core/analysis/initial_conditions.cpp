@@ -8,6 +8,7 @@
 #include "core/structure/matching.hpp"
 #include "core/symbolic/analysis.hpp"
 #include "core/symbolic/print.hpp"
+#include "core/symbolic/traversal.hpp"
 
 namespace causeway::analysis {
 
@@ -48,8 +49,11 @@ void add_initial_conditions(WorkingSystem& system,
 
   auto incidence = [&](const Expr& e) {
     std::vector<int> vars;
-    for (SymbolId s : symbolic::symbols_of(e))
-      if (const int* u = unknown_of.find(s)) vars.push_back(*u);
+    symbolic::for_each_node(e, [&](const Expr& n) {
+      if (n.is_symbol())
+        if (const int* u = unknown_of.find(n.symbol_id())) vars.push_back(*u);
+      return true;
+    });
     std::sort(vars.begin(), vars.end());
     vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
     return vars;

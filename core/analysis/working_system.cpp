@@ -31,15 +31,18 @@ int WorkingSystem::derivative_of(int v) {
 }
 
 std::vector<int> WorkingSystem::incidence(const Expr& e) const {
-  std::vector<int> result;
+  // Collected in a reused buffer, returned at its exact size: one allocation
+  // per equation.
+  static std::vector<int> found;
+  found.clear();
   symbolic::for_each_node(e, [&](const Expr& n) {
     if (n.is_symbol())
-      if (int k = find(n.symbol_id()); k >= 0) result.push_back(k);
+      if (int k = find(n.symbol_id()); k >= 0) found.push_back(k);
     return true;
   });
-  std::sort(result.begin(), result.end());
-  result.erase(std::unique(result.begin(), result.end()), result.end());
-  return result;
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  return std::vector<int>(found.begin(), found.end());
 }
 
 double WorkingSystem::value_of_parameters(const Expr& e) const {

@@ -1,9 +1,10 @@
 #include "core/flatten/connection_sets.hpp"
 
-#include <unordered_map>
 #include <numeric>
+#include <unordered_map>
 
 #include "core/common/error.hpp"
+#include "core/flatten/paths.hpp"
 #include "core/symbolic/analysis.hpp"
 
 namespace causeway::flatten {
@@ -36,6 +37,22 @@ class UnionFind {
 };
 
 std::string element_name(const Element& e) { return e.connector->path(); }
+
+// Connectors' paths from their owners' paths, each owner's built once: the
+// sets of 1e5 cells name two pins of each component.
+class ConnectorPaths {
+ public:
+  std::string of(const Element& e) {
+    const Component* owner = e.connector->parent();
+    if (!owner) return e.connector->path();
+    auto [it, added] = owners_.try_emplace(owner);
+    if (added) it->second = owner->path();
+    return join_path(it->second, e.connector->name());
+  }
+
+ private:
+  std::unordered_map<const Component*, std::string> owners_;
+};
 
 // A balanced sum, so that 1e5 flows do not make a 1e5-deep expression.
 Expr balanced_sum(std::vector<Expr> terms) {
@@ -76,14 +93,14 @@ void check_compatible(const Element& a, const Element& b, const SourceLocation& 
 }
 
 void set_equations(const std::vector<Element>& set, const SourceLocation& where,
-                   std::vector<FlatEquation>& out) {
+                   ConnectorPaths& paths, std::vector<FlatEquation>& out) {
   Component* first = set.front().connector;
   if (first->variables().empty()) return;
   // Named briefly: a ground set may hold 1e5 connectors.
   std::string set_text;
   constexpr std::size_t kNamed = 4;
   for (std::size_t k = 0; k < set.size() && k < kNamed; ++k)
-    set_text += (k ? ", " : "") + element_name(set[k]);
+    set_text += (k ? ", " : "") + paths.of(set[k]);
   if (set.size() > kNamed) set_text += ", ... (" + std::to_string(set.size()) + " connectors)";
   std::vector<std::pair<const Variable*, const Element*>> members;
   members.reserve(set.size());
@@ -199,11 +216,12 @@ void connection_equations(Component& root, std::vector<FlatEquation>& equations)
     for (int id = 0; id < count; ++id) grouped[next[root_of[id]]++] = id;
   }
   std::vector<Element> set;
+  ConnectorPaths paths;
   for (int r = 0; r < count; ++r) {
     if (starts[r] == starts[r + 1]) continue;
     set.clear();
     for (int k = starts[r]; k < starts[r + 1]; ++k) set.push_back(elements[grouped[k]]);
-    set_equations(set, *first_mention[grouped[starts[r]]], equations);
+    set_equations(set, *first_mention[grouped[starts[r]]], paths, equations);
   }
 
   // Unconnected inside connectors: flows zero; inputs must be driven.

@@ -5,15 +5,10 @@
 #include "core/common/error.hpp"
 #include "core/flatten/connection_sets.hpp"
 #include "core/flatten/parameter_values.hpp"
+#include "core/flatten/paths.hpp"
 
 namespace causeway::flatten {
 namespace {
-
-std::string join(const std::string& prefix, const std::string& name) {
-  if (prefix.empty()) return name;
-  if (name.empty()) return prefix;
-  return prefix + "." + name;
-}
 
 void collect(model::Component& c, FlatSystem& flat) {
   // Sizes first: 1e5 cells make vectors of 1e6 records, which should not be
@@ -70,7 +65,7 @@ void collect(model::Component& c, FlatSystem& flat) {
     }
     // Children in declaration order (the stack reverses them).
     for (auto it = x->children().rbegin(); it != x->children().rend(); ++it)
-      stack.emplace_back(it->get(), join(path, (*it)->name()));
+      stack.emplace_back(it->get(), join_path(path, (*it)->name()));
   }
 }
 

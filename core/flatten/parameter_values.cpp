@@ -17,6 +17,11 @@ void evaluate_parameters(std::vector<FlatParameter>& parameters) {
   // so meeting an Active parameter again is a cycle.
   for (std::size_t start = 0; start < parameters.size(); ++start) {
     if (state[start] == State::Done) continue;
+    if (parameters[start].binding.is_constant()) {  // most are: nothing to wait for
+      parameters[start].value = parameters[start].binding.value();
+      state[start] = State::Done;
+      continue;
+    }
     std::vector<std::size_t> path{start};
     state[start] = State::Active;
     while (!path.empty()) {

@@ -8,7 +8,12 @@ namespace {
 std::string join(const std::string& prefix, const std::string& name) {
   if (prefix.empty()) return name;
   if (name.empty()) return prefix;
-  return prefix + "." + name;
+  std::string path;  // one allocation, not one per +
+  path.reserve(prefix.size() + 1 + name.size());
+  path += prefix;
+  path += '.';
+  path += name;
+  return path;
 }
 }  // namespace
 

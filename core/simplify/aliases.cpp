@@ -1,5 +1,6 @@
 #include "core/simplify/aliases.hpp"
 
+#include <array>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -18,7 +19,17 @@ using symbolic::SymbolId;
 // A signed term of a residual: coefficient ±1 times a variable, or a part
 // free of variables.
 struct Decomposition {
-  std::vector<std::pair<SymbolId, double>> variables;
+  // At most three (then the residual is not simple): kept inline, as every
+  // equation is decomposed.
+  struct Terms {
+    std::array<std::pair<SymbolId, double>, 3> items;
+    std::size_t count = 0;
+    void emplace_back(SymbolId s, double sign) { items[count++] = {s, sign}; }
+    std::size_t size() const { return count; }
+    bool empty() const { return count == 0; }
+    const std::pair<SymbolId, double>& operator[](std::size_t k) const { return items[k]; }
+  };
+  Terms variables;
   Expr rest = 0.0;
   bool simple = true;
 };
@@ -58,7 +69,7 @@ Decomposition decompose(const Expr& lhs, const Expr& rhs, const symbolic::Symbol
             return free;
           });
         }
-        d.rest = sign > 0 ? d.rest + e : d.rest - e;
+        if (d.simple) d.rest = sign > 0 ? d.rest + e : d.rest - e;  // else not needed
       }
     }
   }
@@ -211,12 +222,27 @@ SimplifiedSystem eliminate_once(flatten::FlatSystem flat, const std::vector<bool
   }
   flat.variables.erase(flat.variables.begin() + static_cast<std::ptrdiff_t>(kept), flat.variables.end());
   out.system.variables = std::move(flat.variables);
+  // After the first pass few equations name an eliminated variable: look
+  // before rebuilding.
+  auto names_eliminated = [&](const Expr& side) {
+    bool found = false;
+    symbolic::for_each_node(side, [&](const Expr& n) {
+      found = n.is_symbol() && replacement.contains(n.symbol_id());
+      return !found;
+    });
+    return found;
+  };
+  auto substituted = [&](const Expr& side) {
+    if (candidates && !names_eliminated(side)) return side;
+    return symbolic::substitute(side, replacement);
+  };
   kept = 0;
+  changed.reserve(changed.size() + flat.equations.size());
   for (std::size_t e = 0; e < flat.equations.size(); ++e) {
     if (consumed[e]) continue;
     flatten::FlatEquation& eq = flat.equations[e];
-    const Expr lhs = symbolic::substitute(eq.lhs, replacement);
-    const Expr rhs = symbolic::substitute(eq.rhs, replacement);
+    const Expr lhs = substituted(eq.lhs);
+    const Expr rhs = substituted(eq.rhs);
     changed.push_back(!lhs.same(eq.lhs) || !rhs.same(eq.rhs));
     eq.lhs = lhs;
     eq.rhs = rhs;

@@ -68,13 +68,17 @@ DulmageMendelsohn dulmage_mendelsohn(const BipartiteGraph& graph, const Matching
     if (variable_usable[v] && maximum.variable_to_equation[v] == kNone) free_variables.push_back(v);
   }
 
+  // Nothing is reached from no start: a perfect matching (the common case)
+  // skips the searches, and the transpose of a graph of 1e5 equations.
   DulmageMendelsohn result;
-  alternating_reach(free_equations, graph.equation_variables, maximum.variable_to_equation,
-                    variable_usable, result.overdetermined_equations,
-                    result.overdetermined_variables);
-  alternating_reach(free_variables, graph.variable_equations(), maximum.equation_to_variable,
-                    every_equation, result.underdetermined_variables,
-                    result.underdetermined_equations);
+  if (!free_equations.empty())
+    alternating_reach(free_equations, graph.equation_variables, maximum.variable_to_equation,
+                      variable_usable, result.overdetermined_equations,
+                      result.overdetermined_variables);
+  if (!free_variables.empty())
+    alternating_reach(free_variables, graph.variable_equations(), maximum.equation_to_variable,
+                      every_equation, result.underdetermined_variables,
+                      result.underdetermined_equations);
   return result;
 }
 

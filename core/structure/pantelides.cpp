@@ -53,6 +53,7 @@ void require_structurally_nonsingular(const IndexReduction& reduction) {
   }
   for (int e = 0; e < graph.num_equations; ++e) {
     std::vector<int> incidence;
+    incidence.reserve(graph.equation_variables[e].size());
     for (int v : graph.equation_variables[e]) {
       int base = v;
       while (reduction.variable_integral[base] != kNone) base = reduction.variable_integral[base];

@@ -134,9 +134,9 @@ class InternTable {
       }
     }
   }
-  // `node` is nodes[node.serial]; grows (rehashing every node) when half full.
+  // `node` is the newest of `nodes`; grows (rehashing every other node) when half full.
   void insert(const Node& node, std::uint64_t hash, const NodeStore& nodes) {
-    if (2 * (count_ + 1) > capacity_) grow(nodes);
+    if (2 * (count_ + 1) > capacity_) grow(nodes, node.serial);
     place(node.serial, hash);
     ++count_;
   }
@@ -157,12 +157,14 @@ class InternTable {
     slots_[i] = {serial + 1, static_cast<std::uint32_t>(hash >> 32)};
   }
   // Rehashes from the nodes themselves, in creation order: the old table is
-  // released first, so the two are never held at once.
-  void grow(const NodeStore& nodes) {
+  // released first, so the two are never held at once. Symbols are not in
+  // the table (Expr::symbol finds them by id).
+  void grow(const NodeStore& nodes, std::uint32_t newest) {
     free_block(slots_, capacity_ * sizeof(Slot));
     allocate(capacity_ * 2);
-    for (std::uint32_t serial = 0; serial < count_; ++serial) {
+    for (std::uint32_t serial = 0; serial < newest; ++serial) {
       const Node& n = nodes[serial];
+      if (n.op == Op::Symbol) continue;
       place(serial, hash_of(NodeKey{n.op, n.value, n.symbol, n.args()}));
     }
   }
@@ -173,8 +175,11 @@ class InternTable {
 
 struct Pool {
   NodeStore storage;  // stable addresses; nodes live for the process
-  InternTable interned;
+  InternTable interned;  // every node but the symbols
   std::vector<std::string> symbol_names;
+  // The node of each symbol, by id (null until first asked for): symbols are
+  // looked up constantly (Variable::expr()), and an array beats hashing.
+  std::vector<const Node*> symbol_nodes;
 };
 
 // Never destroyed: nodes live until the process ends, and tearing down
@@ -193,6 +198,7 @@ struct NodeStorage {
 };
 
 Expr Node::intern(Op op, double value, SymbolId symbol, std::span<const Expr> args) {
+  if (op == Op::Symbol) return Expr::symbol(symbol);  // kept by id, not in the table
   auto& p = pool();
   NodeKey key{op, value, symbol, args};
   std::uint64_t hash = hash_of(key);
@@ -221,8 +227,17 @@ Expr Expr::constant(double value) {
   return Node::intern(Op::Constant, value, 0, {});
 }
 Expr Expr::symbol(SymbolId id) {
-  if (id >= pool().symbol_names.size()) internal_error("unknown symbol id");
-  return Node::intern(Op::Symbol, 0.0, id, {});
+  auto& p = pool();
+  if (id >= p.symbol_names.size()) internal_error("unknown symbol id");
+  if (id >= p.symbol_nodes.size()) p.symbol_nodes.resize(p.symbol_names.size(), nullptr);
+  if (!p.symbol_nodes[id]) {
+    Node& stored = NodeStorage::append(p.storage);
+    stored.op = Op::Symbol;
+    stored.symbol = id;
+    stored.serial = p.storage.size() - 1;
+    p.symbol_nodes[id] = &stored;
+  }
+  return Expr(p.symbol_nodes[id]);
 }
 Expr Expr::time() { return Node::intern(Op::Time, 0.0, 0, {}); }
 
