@@ -4,7 +4,7 @@
 #include <unordered_map>
 
 #include "core/common/error.hpp"
-#include "core/flatten/paths.hpp"
+#include "core/model/paths.hpp"
 #include "core/symbolic/analysis.hpp"
 
 namespace causeway::flatten {
@@ -47,7 +47,7 @@ class ConnectorPaths {
     if (!owner) return e.connector->path();
     auto [it, added] = owners_.try_emplace(owner);
     if (added) it->second = owner->path();
-    return join_path(it->second, e.connector->name());
+    return model::join_path(it->second, e.connector->name());
   }
 
  private:

@@ -5,7 +5,7 @@
 #include "core/common/error.hpp"
 #include "core/flatten/connection_sets.hpp"
 #include "core/flatten/parameter_values.hpp"
-#include "core/flatten/paths.hpp"
+#include "core/model/paths.hpp"
 
 namespace causeway::flatten {
 namespace {
@@ -65,7 +65,7 @@ void collect(model::Component& c, FlatSystem& flat) {
     }
     // Children in declaration order (the stack reverses them).
     for (auto it = x->children().rbegin(); it != x->children().rend(); ++it)
-      stack.emplace_back(it->get(), join_path(path, (*it)->name()));
+      stack.emplace_back(it->get(), model::join_path(path, (*it)->name()));
   }
 }
 

@@ -1,25 +1,14 @@
 #include "core/model/component.hpp"
 
 #include "core/common/error.hpp"
+#include "core/model/paths.hpp"
 #include "core/model/registry.hpp"
 
 namespace causeway::model {
-namespace {
-std::string join(const std::string& prefix, const std::string& name) {
-  if (prefix.empty()) return name;
-  if (name.empty()) return prefix;
-  std::string path;  // one allocation, not one per +
-  path.reserve(prefix.size() + 1 + name.size());
-  path += prefix;
-  path += '.';
-  path += name;
-  return path;
-}
-}  // namespace
 
 std::string Component::path() const {
   if (!parent_) return "";
-  return join(parent_->path(), name_);
+  return join_path(parent_->path(), name_);
 }
 
 Parameter* Component::find_parameter(const std::string& name) {
@@ -168,9 +157,9 @@ void Component::collect_equations(Equations& eq, const std::string& origin) cons
 }
 
 void Component::assign_names(const std::string& prefix) {
-  for (auto& p : parameters_) symbolic::rename_symbol(p->symbol, join(prefix, p->name));
-  for (auto& v : variables_) symbolic::rename_symbol(v->symbol, join(prefix, v->name));
-  for (auto& c : children_) c->assign_names(join(prefix, c->name_));
+  for (auto& p : parameters_) symbolic::rename_symbol(p->symbol, join_path(prefix, p->name));
+  for (auto& v : variables_) symbolic::rename_symbol(v->symbol, join_path(prefix, v->name));
+  for (auto& c : children_) c->assign_names(join_path(prefix, c->name_));
 }
 
 Expr Component::parameter(const std::string& name, const std::string& unit, double default_value,

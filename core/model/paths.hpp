@@ -3,7 +3,7 @@
 // as Component::path() spells them, without walking up to the root each time.
 #include <string>
 
-namespace causeway::flatten {
+namespace causeway::model {
 
 inline std::string join_path(const std::string& prefix, const std::string& name) {
   if (prefix.empty()) return name;
@@ -16,4 +16,4 @@ inline std::string join_path(const std::string& prefix, const std::string& name)
   return path;
 }
 
-}  // namespace causeway::flatten
+}  // namespace causeway::model
