@@ -70,6 +70,17 @@ size_t CsvTable::column(const std::string& name) const {
   return 0;
 }
 
+double CsvTable::average(const std::string& name, double from, double to) const {
+  const size_t k = column(name);
+  double integral = 0.0;
+  for (size_t r = 1; r < rows_.size(); ++r) {
+    const double t0 = time(r - 1), t1 = time(r);
+    if (t0 < from - 1e-12 || t1 > to + 1e-12) continue;
+    integral += 0.5 * (rows_[r - 1][k] + rows_[r][k]) * (t1 - t0);
+  }
+  return integral / (to - from);
+}
+
 size_t CsvTable::row_at(double t) const {
   size_t best = 0;
   for (size_t i = 1; i < rows_.size(); ++i)

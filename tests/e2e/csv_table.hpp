@@ -24,6 +24,10 @@ class CsvTable {
   }
   double time(size_t row_index) const { return rows_[row_index][0]; }
 
+  // The time average of `name` over [from, to], by trapezoids over the rows
+  // there (an average output over whole switching periods).
+  double average(const std::string& name, double from, double to) const;
+
   // The index of the row whose time is nearest to `t`.
   size_t row_at(double t) const;
   // `name` at the row nearest to `t`; the caller picks grid times.

@@ -52,13 +52,7 @@ TEST(BoostConverter, AverageOutputIsVinOverOneMinusDAndRippleMatchesTheEstimate)
   const SwitchingRun run = simulate_switching("examples/switching/boost_converter.yaml");
   const e2e::CsvTable& t = run.table;
   const double from = 4e-3, to = 10e-3;  // 60 whole periods after the transient
-  double integral = 0.0;
-  for (std::size_t r = 1; r < t.row_count(); ++r) {
-    const double t0 = t.time(r - 1), t1 = t.time(r);
-    if (t0 < from - 1e-12 || t1 > to + 1e-12) continue;
-    integral += 0.5 * (t.value(r - 1, "C.v") + t.value(r, "C.v")) * (t1 - t0);
-  }
-  const double average = integral / (to - from);
+  const double average = t.average("C.v", from, to);
   const double expected = kVin / (1.0 - kD);
   EXPECT_NEAR(average / expected, 1.0, 0.01) << average;
 

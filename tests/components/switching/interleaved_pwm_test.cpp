@@ -115,12 +115,6 @@ struct Ripple {
 // swing averaged over the whole periods there.
 Ripple ripple_of(const e2e::CsvTable& t, const std::string& name, double from, double to,
                  double period) {
-  double integral = 0.0;
-  for (std::size_t r = 1; r < t.row_count(); ++r) {
-    const double t0 = t.time(r - 1), t1 = t.time(r);
-    if (t0 < from - 1e-12 || t1 > to + 1e-12) continue;
-    integral += 0.5 * (t.value(r - 1, name) + t.value(r, name)) * (t1 - t0);
-  }
   double swing = 0.0;
   int periods = 0;
   for (double start = from; start < to - 0.5 * period; start += period, ++periods) {
@@ -131,7 +125,7 @@ Ripple ripple_of(const e2e::CsvTable& t, const std::string& name, double from, d
     }
     swing += hi - lo;
   }
-  return {integral / (to - from), swing / periods};
+  return {t.average(name, from, to), swing / periods};
 }
 
 TEST(InterleavedBuck, AveragesDutyTimesInputWithASmallerRippleThanOneLeg) {
