@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/model/default_values.hpp"
 #include "core/model/registry.hpp"
 #include "core/symbolic/analysis.hpp"
 
@@ -35,14 +36,7 @@ ComponentHarness::ComponentHarness(const std::string& type_name,
                                    const std::function<void(model::Component&)>& before_configure)
     : component_(model::Registry::global().create(type_name)) {
   if (before_configure) before_configure(*component_);
-  std::function<double(const symbolic::Expr&)> value = [&](const symbolic::Expr& e) {
-    return symbolic::evaluate(e, [&](symbolic::SymbolId s) -> double {
-      for (const auto& p : component_->parameters())
-        if (p->symbol == s) return value(p->binding);
-      throw std::invalid_argument("parameter " + symbolic::symbol_name(s) + " has no value");
-    });
-  };
-  component_->configure(value);
+  model::configure_with_defaults(*component_);
   component_->assign_names("");
   model::Equations eq;
   collect_tree(*component_, eq);

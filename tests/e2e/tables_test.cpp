@@ -40,7 +40,7 @@ TEST(SpeedProfileTable, TheJumpHasItsLeftAndRightLimitsAtTheExactInstant) {
   EXPECT_EQ(notch_at_480[0], 1.0);
   EXPECT_EQ(notch_at_480[1], 0.0);
   EXPECT_EQ(notch_at_480[2], 0.0);
-  // Every breakpoint of the profile (180, 480, 660 s) is an event at its exact time.
+  // The breakpoints inside the run (180 and 480 s) are events at their exact times.
   for (double breakpoint : {180.0, 480.0}) {
     int rows = 0;
     for (size_t k = 0; k < t.row_count(); ++k) rows += t.time(k) == breakpoint;

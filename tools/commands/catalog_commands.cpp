@@ -1,12 +1,11 @@
 // `list` and `info`: what the component library holds, from the same
 // declarations the components make (nothing is written twice).
 #include <cstdio>
-#include <functional>
 
 #include "core/common/error.hpp"
+#include "core/model/default_values.hpp"
 #include "core/model/registry.hpp"
 #include "core/pipeline/output_selection.hpp"
-#include "core/symbolic/analysis.hpp"
 #include "core/symbolic/print.hpp"
 #include "tools/commands/commands.hpp"
 
@@ -67,14 +66,7 @@ int info_command(const std::string& type) {
   // Declarations that follow from parameters (configure()) with the defaults.
   std::string configure_note;
   try {
-    std::function<double(const symbolic::Expr&)> value = [&](const symbolic::Expr& e) {
-      return symbolic::evaluate(e, [&](symbolic::SymbolId s) -> double {
-        for (const auto& p : component->parameters())
-          if (p->symbol == s) return value(p->binding);
-        throw ModelError("'" + symbolic::symbol_name(s) + "' has no default");
-      });
-    };
-    component->configure(value);
+    model::configure_with_defaults(*component);
   } catch (const ModelError& e) {
     configure_note = e.message();
   }
