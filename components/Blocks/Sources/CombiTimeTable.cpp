@@ -28,12 +28,10 @@ void CombiTimeTable::configure(const model::ParameterEvaluator& value) {
 }
 
 void CombiTimeTable::equations(model::Equations& eq) const {
-  model::Expr table_time = (symbolic::Expr::time() - shiftTime) / timeScale;
-  model::Expr before_start = symbolic::less(symbolic::Expr::time(), startTime);
   for (std::size_t k = 0; k < y.size(); ++k) {
     int id = register_column(tables_[k], columns_used_[k]);
     const model::Expr& o = offset->size() == 1 ? (*offset)[0] : (*offset)[k];
-    eq.add(y[k] == o + symbolic::if_then_else(before_start, 0.0, symbolic::table_lookup(id, table_time)));
+    eq.add(y[k] == time_table_output(id, o, startTime, shiftTime, timeScale));
   }
 }
 

@@ -1,6 +1,7 @@
 #include "components/Blocks/Sources/TimeTable.hpp"
 
 #include "core/common/error.hpp"
+#include "components/Blocks/Tables/table_block.hpp"
 #include "core/model/registry.hpp"
 #include "domains/blocks/RealSignal.hpp"
 
@@ -35,9 +36,7 @@ void TimeTable::equations(model::Equations& eq) const {
   symbolic::Table1D t1 = *table1d_;
   t1.rename(path() + ".table");
   int id = symbolic::register_table(std::move(t1));
-  model::Expr t = symbolic::Expr::time();
-  eq.add(y == offset + symbolic::if_then_else(symbolic::less(t, startTime), 0.0,
-                                              symbolic::table_lookup(id, (t - shiftTime) / timeScale)));
+  eq.add(y == time_table_output(id, offset, startTime, shiftTime, timeScale));
 }
 
 CAUSEWAY_COMPONENT(TimeTable, "Blocks.Sources.TimeTable",

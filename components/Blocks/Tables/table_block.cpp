@@ -93,6 +93,13 @@ std::vector<symbolic::Table1D> TableBlock::column_tables(const std::vector<std::
   return tables;
 }
 
+model::Expr time_table_output(int table, const model::Expr& offset, const model::Expr& startTime,
+                              const model::Expr& shiftTime, const model::Expr& timeScale) {
+  const model::Expr t = symbolic::Expr::time();
+  return offset + symbolic::if_then_else(symbolic::less(t, startTime), 0.0,
+                                         symbolic::table_lookup(table, (t - shiftTime) / timeScale));
+}
+
 int TableBlock::register_column(symbolic::Table1D table, std::size_t column) const {
   table.rename(column_label(column));
   return symbolic::register_table(std::move(table));

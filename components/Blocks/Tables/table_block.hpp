@@ -19,6 +19,11 @@
 
 namespace causeway::components::blocks {
 
+// The output of a table over time (CombiTimeTable, TimeTable), MSL's form:
+// offset + (if time < startTime then 0 else f((time - shiftTime)/timeScale)).
+model::Expr time_table_output(int table, const model::Expr& offset, const model::Expr& startTime,
+                              const model::Expr& shiftTime, const model::Expr& timeScale);
+
 class TableBlock : public model::Component {
  protected:
   // `extrapolation_default`: each block's MSL default.
