@@ -4,6 +4,7 @@
 #include <sys/mman.h>
 #endif
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdlib>
@@ -45,6 +46,12 @@ std::uint64_t hash_of(const NodeKey& k) {
   h = combine(h, k.symbol);
   for (const Expr& a : k.args) h = combine(h, reinterpret_cast<std::uintptr_t>(a.node()));
   return avalanche(h);
+}
+
+std::uint32_t newest_serial(std::span<const Expr> args) {
+  std::uint32_t newest = 0;
+  for (const Expr& a : args) newest = std::max(newest, a.node()->serial);
+  return newest;
 }
 
 bool same_key(const Node* n, const NodeKey& k) {
@@ -116,60 +123,98 @@ class NodeStore {
   std::uint32_t size_ = 0;
 };
 
-// Open addressing with linear probing over 8-byte slots: the node's serial
-// and 32 more bits of its hash, so a probe rarely reads a node that is not
-// the one sought. Interning is the hottest path of model building.
+// Where a node is looked for. Hashing scatters the nodes over the table, so
+// once it outgrows the cache every lookup is a miss to memory: at 1e5 cells
+// (1e7 nodes) interning took 100 ns a node against 4 ns at 1e4. Instead a
+// node's home is a bucket chosen by its newest argument (the highest serial):
+// expressions are built bottom-up from nodes just made or just visited, so
+// the buckets in use sit near each other and stay in the cache, and growing
+// the table walks it in order. Leaves (constants, time) and the nodes a full
+// home turns away go to the bucket their hash picks, probing on by bucket.
 class InternTable {
  public:
-  InternTable() { allocate(1 << 16); }
+  InternTable() { allocate(1 << 14); }
 
   const Node* find(const NodeKey& key, std::uint64_t hash, const NodeStore& nodes) const {
     const std::uint32_t check = static_cast<std::uint32_t>(hash >> 32);
-    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
-      const Slot& s = slots_[i];
-      if (s.serial_plus_one == 0) return nullptr;
-      if (s.check == check) {
-        const Node& n = nodes[s.serial_plus_one - 1];
-        if (same_key(&n, key)) return &n;
-      }
+    const Bucket& home = buckets_[home_of(key.args.size(), newest_serial(key.args), hash)];
+    if (const Node* n = search(home, key, check, nodes)) return n;
+    if (!home.overflowed) return nullptr;
+    for (std::size_t b = hash & mask_;; b = (b + 1) & mask_) {
+      const Bucket& bucket = buckets_[b];
+      if (const Node* n = search(bucket, key, check, nodes)) return n;
+      if (bucket.used < kSlots) return nullptr;  // a later insert would have stopped here
     }
   }
-  // `node` is the newest of `nodes`; grows (rehashing every other node) when half full.
+  // `node` is the newest of `nodes`; grows (re-placing every other node) at
+  // an average of four nodes a bucket.
   void insert(const Node& node, std::uint64_t hash, const NodeStore& nodes) {
-    if (2 * (count_ + 1) > capacity_) grow(nodes, node.serial);
-    place(node.serial, hash);
+    if (count_ + 1 > kAverage * capacity_) grow(nodes, node.serial);
+    place(node, hash);
     ++count_;
   }
 
  private:
+  static constexpr std::uint32_t kSlots = 7;
+  static constexpr std::uint32_t kAverage = 4;  // nodes per bucket before growing
   struct Slot {
-    std::uint32_t serial_plus_one;  // 0: empty
-    std::uint32_t check;            // high half of the hash
+    std::uint32_t serial;
+    std::uint32_t check;  // high half of the hash
   };
+  // One cache line.
+  struct alignas(64) Bucket {
+    std::uint32_t used;        // slots filled, in order
+    std::uint32_t overflowed;  // a node whose home this is went elsewhere
+    Slot slots[kSlots];
+  };
+  static_assert(sizeof(Bucket) == 64);
+
+  static const Node* search(const Bucket& bucket, const NodeKey& key, std::uint32_t check,
+                            const NodeStore& nodes) {
+    for (std::uint32_t i = 0; i < bucket.used; ++i)
+      if (bucket.slots[i].check == check) {
+        const Node& n = nodes[bucket.slots[i].serial];
+        if (same_key(&n, key)) return &n;
+      }
+    return nullptr;
+  }
+  // Serials grow with the table: about four homes a bucket, and newer
+  // arguments further on. A node's arguments are older than the node, so
+  // the newest argument's serial is below the node count.
+  std::size_t home_of(std::size_t arity, std::uint32_t newest_arg, std::uint64_t hash) const {
+    return arity == 0 ? hash & mask_ : (newest_arg / kAverage) & mask_;
+  }
   void allocate(std::size_t capacity) {
     capacity_ = capacity;
     mask_ = capacity - 1;
-    slots_ = static_cast<Slot*>(allocate_block(capacity * sizeof(Slot)));
+    buckets_ = static_cast<Bucket*>(allocate_block(capacity * sizeof(Bucket)));
   }
-  void place(std::uint32_t serial, std::uint64_t hash) {
-    std::size_t i = hash & mask_;
-    while (slots_[i].serial_plus_one) i = (i + 1) & mask_;
-    slots_[i] = {serial + 1, static_cast<std::uint32_t>(hash >> 32)};
+  void place(const Node& node, std::uint64_t hash) {
+    const Slot slot{node.serial, static_cast<std::uint32_t>(hash >> 32)};
+    Bucket& home = buckets_[home_of(node.arity, node.newest_arg, hash)];
+    if (home.used < kSlots) {
+      home.slots[home.used++] = slot;
+      return;
+    }
+    home.overflowed = 1;
+    std::size_t b = hash & mask_;
+    while (buckets_[b].used == kSlots) b = (b + 1) & mask_;
+    buckets_[b].slots[buckets_[b].used++] = slot;
   }
-  // Rehashes from the nodes themselves, in creation order: the old table is
+  // Re-places the nodes themselves, in creation order: the old table is
   // released first, so the two are never held at once. Symbols are not in
   // the table (Expr::symbol finds them by id).
   void grow(const NodeStore& nodes, std::uint32_t newest) {
-    free_block(slots_, capacity_ * sizeof(Slot));
+    free_block(buckets_, capacity_ * sizeof(Bucket));
     allocate(capacity_ * 2);
     for (std::uint32_t serial = 0; serial < newest; ++serial) {
       const Node& n = nodes[serial];
       if (n.op == Op::Symbol) continue;
-      place(serial, hash_of(NodeKey{n.op, n.value, n.symbol, n.args()}));
+      place(n, hash_of(NodeKey{n.op, n.value, n.symbol, n.args()}));
     }
   }
-  Slot* slots_ = nullptr;
-  std::size_t capacity_ = 0, mask_ = 0;
+  Bucket* buckets_ = nullptr;
+  std::size_t capacity_ = 0, mask_ = 0;  // in buckets
   std::uint32_t count_ = 0;
 };
 
@@ -210,6 +255,7 @@ Expr Node::intern(Op op, double value, SymbolId symbol, std::span<const Expr> ar
   stored.symbol = symbol;
   stored.serial = p.storage.size() - 1;
   stored.arity = static_cast<std::uint8_t>(args.size());
+  stored.newest_arg = newest_serial(args);
   for (std::size_t k = 0; k < args.size(); ++k) stored.args_storage[k] = args[k];
   p.interned.insert(stored, hash, p.storage);
   return Expr(&stored);

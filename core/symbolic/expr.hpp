@@ -69,6 +69,7 @@ class Node {
   std::uint32_t serial = 0;  // creation order, for deterministic ordering
   double value = 0.0;        // Constant
   SymbolId symbol = 0;       // Symbol
+  std::uint32_t newest_arg = 0;  // the highest serial among the arguments (the intern table's key)
   // Every operation has at most three arguments: stored inline, so a node
   // costs no allocation of its own.
   Expr args_storage[3] = {Expr(nullptr), Expr(nullptr), Expr(nullptr)};

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace causeway::symbolic {
 namespace {
@@ -32,6 +33,25 @@ TEST(Expr, DifferentStructureGivesDifferentNodes) {
   EXPECT_FALSE(sin(x).same(cos(x)));
   // 0.0 and -0.0 are distinct constants (bitwise interning).
   EXPECT_FALSE(Expr(0.0).same(Expr(-0.0)));
+}
+
+// The intern table files a node under its newest argument. One argument
+// shared by many thousands of nodes overflows that home into the hashed part
+// of the table, and the table grows several times on the way: every node
+// must still be found again, and none confused with another.
+TEST(Expr, NodesSharingTheirNewestArgumentAreAllFoundAgain) {
+  Expr hot = fresh("hot");
+  std::vector<Expr> parents, leaves;
+  for (int k = 0; k < 200000; ++k) leaves.push_back(fresh("leaf"));
+  Expr newest = sin(hot);  // newer than every leaf: the newest argument of all
+  for (int k = 0; k < 200000; ++k) parents.push_back(leaves[k] * newest);
+  for (int k = 0; k < 200000; ++k) parents.push_back(Expr(k + 0.5) + newest);
+  for (int k = 0; k < 200000; ++k) {
+    EXPECT_TRUE((leaves[k] * newest).same(parents[k])) << k;
+    EXPECT_TRUE((Expr(k + 0.5) + newest).same(parents[200000 + k])) << k;
+  }
+  EXPECT_FALSE((leaves[0] * newest).same(parents[1]));
+  EXPECT_FALSE((newest * leaves[0]).same(parents[0]));
 }
 
 TEST(Expr, SymbolsWithTheSameNameAreStillDistinct) {
