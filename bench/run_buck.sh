@@ -12,7 +12,7 @@
 # (the one whose CSV gives the average; 101 us = one period + 1 us, so the
 # ~99 rows of the last 10 ms sample the whole period at 1 us phase steps),
 # and with --interval 1ms (timing only: 1 001 rows, every row at the same phase).
-# Prints a markdown report and writes it to bench/results/buck-DATE.md.
+# Prints a markdown report and writes it to bench/results/buck-DATE-HHMM.md.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -165,7 +165,8 @@ report() {
 }
 
 mkdir -p "$root/bench/results"
-out=$root/bench/results/buck-$(date +%F).md
+# Date and time: a second run of the day must not overwrite the first.
+out=$root/bench/results/buck-$(date +%F-%H%M).md
 report | tee "$out"
 echo >&2
 echo "written to $out" >&2

@@ -9,7 +9,7 @@
 #   --ngspice-max N  skip ngspice above N cells (ngspice needs ~11 s at 1e5)
 # Environment: CAUSEWAY=path of the CLI (default build/causeway).
 #
-# Prints a markdown report and writes it to bench/results/rc_ladder-DATE.md.
+# Prints a markdown report and writes it to bench/results/rc_ladder-DATE-HHMM.md.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -213,7 +213,8 @@ report() {
 }
 
 mkdir -p "$root/bench/results"
-out=$root/bench/results/rc_ladder-$(date +%F).md
+# Date and time: a second run of the day must not overwrite the first.
+out=$root/bench/results/rc_ladder-$(date +%F-%H%M).md
 report | tee "$out"
 echo >&2
 echo "written to $out" >&2
