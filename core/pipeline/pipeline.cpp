@@ -106,7 +106,10 @@ SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
   std::vector<std::string> patterns = options.outputs;
   if (patterns.empty())
     for (const auto& o : model.instance.outputs) patterns.push_back(o.pattern);
-  std::vector<SelectedOutput> outputs = select_outputs(patterns, model.declared);
+  NamedSymbols parameters;
+  parameters.reserve(form.parameters.size());
+  for (const auto& p : form.parameters) parameters.emplace_back(p.name, p.symbol);
+  std::vector<SelectedOutput> outputs = select_outputs(patterns, model.declared, parameters);
 
   integration.event_rows = options.event_rows;
   integration.max_events_in_vanishing_interval = options.max_events;

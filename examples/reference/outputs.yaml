@@ -4,12 +4,15 @@
 # given: exact names (C.v), derivatives (der(C.v)), and `*` patterns, which
 # match any run of characters (dots and brackets included) and expand in
 # declaration order: `cell[*].C1.v` is every cell's capacitor voltage, `*.i`
-# every variable named i. Without `outputs` every variable is written. The
-# command line's --outputs replaces the list.
+# every variable named i. A parameter named exactly (cell[1].R1.R) is a
+# constant column: the value the run used, --set included; patterns match
+# variables only. Without `outputs` every variable is written. The command
+# line's --outputs replaces the list.
 #
 # Three RC cells in a ladder (each R = 1 kOhm, C = 1 uF) on a 1 V source.
 # Expected result: columns time, V.i, der(cell[1].C1.v), cell[1].C1.v,
-# cell[2].C1.v, cell[3].C1.v, then the currents named by *.R1.i;
+# cell[2].C1.v, cell[3].C1.v, then the currents named by *.R1.i, then
+# cell[1].R1.R = 1000 in every row;
 # der(cell[1].C1.v)(0) = 1 V / (1 kOhm * 1 uF) = 1000 V/s.
 model: Outputs
 description: Choosing and ordering the result columns
@@ -35,4 +38,4 @@ connections:
   - {for: "i in 1:N", connect: [cell[i].g, G.p]}
   - [V.n, G.p]
 experiment: {startTime: 0, stopTime: 10 ms, interval: 10 us}
-outputs: [V.i, der(cell[1].C1.v), "cell[*].C1.v", "*.R1.i"]
+outputs: [V.i, der(cell[1].C1.v), "cell[*].C1.v", "*.R1.i", cell[1].R1.R]

@@ -61,11 +61,28 @@ TEST(SelectOutputs, PatternMatchingNothingSuggestsTheClosestNames) {
     select_outputs({"C.v", "R.vv"}, available());
     FAIL() << "expected a ModelError";
   } catch (const ModelError& e) {
-    EXPECT_NE(e.message().find("output 'R.vv' matches no variable; did you mean R.v"),
+    EXPECT_NE(e.message().find("output 'R.vv' matches no variable or parameter; did you mean R.v"),
               std::string::npos)
         << e.message();
   }
   EXPECT_THROW(select_outputs({"L.*"}, available()), ModelError);
+}
+
+TEST(SelectOutputs, AParameterNamedExactlyIsAColumnButPatternsSkipParameters) {
+  const NamedSymbols parameters = {{"R.R", 7}, {"C.C", 8}};
+  auto selected = select_outputs({"C.v", "R.R"}, available(), parameters);
+  EXPECT_EQ(names(selected), (std::vector<std::string>{"C.v", "R.R"}));
+  EXPECT_EQ(selected[1].symbol, 7u);
+  // R.* stays the variables R.v and R.i; C.C named exactly comes once.
+  EXPECT_EQ(names(select_outputs({"R.*", "C.C", "C.C"}, available(), parameters)),
+            (std::vector<std::string>{"R.v", "R.i", "C.C"}));
+  EXPECT_THROW(select_outputs({"*.R"}, available(), parameters), ModelError);
+  try {
+    select_outputs({"R.RR"}, available(), parameters);
+    FAIL() << "expected a ModelError";
+  } catch (const ModelError& e) {
+    EXPECT_NE(e.message().find("did you mean R.R"), std::string::npos) << e.message();
+  }
 }
 
 }  // namespace

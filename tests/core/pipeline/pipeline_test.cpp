@@ -122,6 +122,25 @@ TEST(Pipeline, SetOverrideAndOutputPatternsReachTheResult) {
   EXPECT_NEAR(csv.rows.back()[v], expected, 1e-5 * expected);
 }
 
+// A parameter named in the outputs is a constant column with the value the
+// run used (--set included), and the variables beside it are unchanged.
+TEST(Pipeline, AParameterNamedAsAnOutputRecordsTheValueTheRunUsed) {
+  BuiltModel model = build_model(kRcStep, {{"R0", "2000"}});
+  SimulationOptions options;
+  options.output_file = temporary_csv("rc_step_parameter");
+  options.progress = false;
+  options.outputs = {"R.R", "C.v"};
+  options.stop_time = 5e-3;
+  simulate(model, options);
+  Csv csv = read_csv(options.output_file);
+  std::filesystem::remove(options.output_file);
+  ASSERT_EQ(csv.header, (std::vector<std::string>{"time", "R.R", "C.v"}));
+  ASSERT_FALSE(csv.rows.empty());
+  for (const auto& row : csv.rows) EXPECT_EQ(row[1], 2000.0) << "t = " << row[0];
+  double expected = rc_voltage(5e-3, 2e-3);
+  EXPECT_NEAR(csv.rows.back()[2], expected, 1e-5 * expected);
+}
+
 TEST(Pipeline, BadOutputPatternFailsBeforeIntegrating) {
   BuiltModel model = build_model(kRcStep, {});
   SimulationOptions options;
