@@ -13,6 +13,11 @@ NetlistRun run_netlist(const std::string& relative_path, bool event_rows,
   // One file per process and netlist: ctest runs test binaries in parallel.
   const fs::path result = fs::temp_directory_path() / ("causeway_component_" + netlist.stem().string() + "_" +
                                                        std::to_string(::getpid()) + ".csv");
+  return run_netlist_file(netlist, result, event_rows, overrides);
+}
+
+NetlistRun run_netlist_file(const std::filesystem::path& netlist, const std::filesystem::path& result,
+                            bool event_rows, const std::vector<instantiate::ParameterOverride>& overrides) {
   pipeline::BuiltModel model = pipeline::build_model(netlist.string(), overrides);
   pipeline::SimulationOptions options;
   options.output_file = result.string();
@@ -20,7 +25,7 @@ NetlistRun run_netlist(const std::string& relative_path, bool event_rows,
   options.event_rows = event_rows;
   const pipeline::SimulationResult run = pipeline::simulate(model, options);
   NetlistRun out{e2e::CsvTable::read(result), run};
-  fs::remove(result);
+  std::filesystem::remove(result);
   return out;
 }
 

@@ -10,22 +10,17 @@
 //               v1 = n*v2
 //               i2 = -n*i1
 // No energy is stored: v1*i1 + v2*i2 = 0 at every instant.
-#include "core/model/component.hpp"
-#include "domains/electrical/Pin.hpp"
+#include "components/ElectricalMagnetic/Analog/Interfaces/TwoPort.hpp"
 
 namespace causeway::components::electrical {
 
-class IdealTransformer : public model::Component {
+class IdealTransformer : public TwoPort {
  public:
-  IdealTransformer();
+  IdealTransformer() { n = parameter("n", "1", 1.0, "Turns ratio primary:secondary voltage"); }
   void equations(model::Equations& eq) const override;
 
  private:
-  domains::electrical::PositivePin& p1;
-  domains::electrical::NegativePin& n1;
-  domains::electrical::PositivePin& p2;
-  domains::electrical::NegativePin& n2;
-  model::Expr n, v1, i1, v2, i2;
+  model::Expr n;
 };
 
 }  // namespace causeway::components::electrical

@@ -14,17 +14,13 @@
 //               v = offset + (if high and (nperiod < 0 or count <= nperiod) then V else 0)
 // Both edges are sample() instants, so they are time events hit exactly
 // (MSL's Blocks.Sources.Pulse gets the same instants from its integer(...) when).
-#include "domains/electrical/OnePort.hpp"
+#include "components/ElectricalMagnetic/Analog/Sources/waveform_sources.hpp"
 
 namespace causeway::components::electrical {
 
-class PulseVoltage : public domains::electrical::OnePort {
+class PulseVoltage : public PulseSource {
  public:
-  PulseVoltage();
-  void equations(model::Equations& eq) const override;
-
- private:
-  model::Expr V, width, period, nperiod, offset, startTime, count, high;
+  PulseVoltage() : PulseSource(SourceForm::Voltage) {}
 };
 
 }  // namespace causeway::components::electrical

@@ -10,17 +10,13 @@
 //               v = offset + (if time < startTime then 0
 //                             else if time < startTime + duration
 //                             then (time - startTime)*V/duration else V)
-#include "domains/electrical/OnePort.hpp"
+#include "components/ElectricalMagnetic/Analog/Sources/waveform_sources.hpp"
 
 namespace causeway::components::electrical {
 
-class RampVoltage : public domains::electrical::OnePort {
+class RampVoltage : public RampSource {
  public:
-  RampVoltage();
-  void equations(model::Equations& eq) const override;
-
- private:
-  model::Expr V, duration, offset, startTime;
+  RampVoltage() : RampSource(SourceForm::Voltage) {}
 };
 
 }  // namespace causeway::components::electrical

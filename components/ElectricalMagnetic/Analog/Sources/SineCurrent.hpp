@@ -10,17 +10,13 @@
 //   equations   OnePort, and
 //               i = offset + (if time < startTime then 0
 //                             else I*sin(2*pi*f*(time - startTime) + phase))
-#include "domains/electrical/OnePort.hpp"
+#include "components/ElectricalMagnetic/Analog/Sources/waveform_sources.hpp"
 
 namespace causeway::components::electrical {
 
-class SineCurrent : public domains::electrical::OnePort {
+class SineCurrent : public SineSource {
  public:
-  SineCurrent();
-  void equations(model::Equations& eq) const override;
-
- private:
-  model::Expr I, f, phase, offset, startTime;
+  SineCurrent() : SineSource(SourceForm::Current) {}
 };
 
 }  // namespace causeway::components::electrical

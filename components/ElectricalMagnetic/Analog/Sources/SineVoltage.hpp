@@ -10,17 +10,13 @@
 //   equations   OnePort, and
 //               v = offset + (if time < startTime then 0
 //                             else V*sin(2*pi*f*(time - startTime) + phase))
-#include "domains/electrical/OnePort.hpp"
+#include "components/ElectricalMagnetic/Analog/Sources/waveform_sources.hpp"
 
 namespace causeway::components::electrical {
 
-class SineVoltage : public domains::electrical::OnePort {
+class SineVoltage : public SineSource {
  public:
-  SineVoltage();
-  void equations(model::Equations& eq) const override;
-
- private:
-  model::Expr V, f, phase, offset, startTime;
+  SineVoltage() : SineSource(SourceForm::Voltage) {}
 };
 
 }  // namespace causeway::components::electrical

@@ -7,17 +7,13 @@
 //   variables   v [V], i [A] (OnePort)
 //   equations   OnePort, and
 //               i = offset + (if time < startTime then 0 else I)
-#include "domains/electrical/OnePort.hpp"
+#include "components/ElectricalMagnetic/Analog/Sources/waveform_sources.hpp"
 
 namespace causeway::components::electrical {
 
-class StepCurrent : public domains::electrical::OnePort {
+class StepCurrent : public StepSource {
  public:
-  StepCurrent();
-  void equations(model::Equations& eq) const override;
-
- private:
-  model::Expr I, offset, startTime;
+  StepCurrent() : StepSource(SourceForm::Current) {}
 };
 
 }  // namespace causeway::components::electrical

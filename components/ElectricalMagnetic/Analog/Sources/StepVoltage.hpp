@@ -7,17 +7,13 @@
 //   variables   v [V], i [A] (OnePort)
 //   equations   OnePort, and
 //               v = offset + (if time < startTime then 0 else V)
-#include "domains/electrical/OnePort.hpp"
+#include "components/ElectricalMagnetic/Analog/Sources/waveform_sources.hpp"
 
 namespace causeway::components::electrical {
 
-class StepVoltage : public domains::electrical::OnePort {
+class StepVoltage : public StepSource {
  public:
-  StepVoltage();
-  void equations(model::Equations& eq) const override;
-
- private:
-  model::Expr V, offset, startTime;
+  StepVoltage() : StepSource(SourceForm::Voltage) {}
 };
 
 }  // namespace causeway::components::electrical

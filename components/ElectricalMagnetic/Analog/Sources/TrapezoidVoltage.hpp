@@ -14,18 +14,13 @@
 //   equations   OnePort, and  v = Blocks.Sources.Trapezoid's y with amplitude = V
 // MSL drives its VoltageSource with a Blocks.Sources.Trapezoid signalSource;
 // here both share one waveform (waveforms.hpp), so every edge is a time event.
-#include "components/Blocks/Sources/waveforms.hpp"
-#include "domains/electrical/OnePort.hpp"
+#include "components/ElectricalMagnetic/Analog/Sources/waveform_sources.hpp"
 
 namespace causeway::components::electrical {
 
-class TrapezoidVoltage : public domains::electrical::OnePort {
+class TrapezoidVoltage : public TrapezoidSource {
  public:
-  TrapezoidVoltage();
-  void equations(model::Equations& eq) const override;
-
- private:
-  blocks::TrapezoidWaveform waveform;
+  TrapezoidVoltage() : TrapezoidSource(SourceForm::Voltage) {}
 };
 
 }  // namespace causeway::components::electrical
