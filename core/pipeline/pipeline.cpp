@@ -67,7 +67,10 @@ BuiltModel build_model(const std::string& file, const std::vector<instantiate::P
   flatten::FlatSystem flat = flatten::flatten(*built.instance.root, built.instance.model_name);
   built.declared.reserve(flat.variables.size());
   for (const auto& v : flat.variables) built.declared.emplace_back(v.name, v.symbol);
-  const int flat_equations = static_cast<int>(flat.equations.size());
+  // A when clause's equations count once, as in Modelica (an elsewhen
+  // assigns the same variables): they define the discrete unknowns.
+  int flat_equations = static_cast<int>(flat.equations.size());
+  for (const auto& when : flat.whens) flat_equations += static_cast<int>(when.equations.size());
   const int flat_unknowns = static_cast<int>(flat.variables.size());
   if (keep_raw) built.raw = flat;
   events::HybridSystem hybrid = events::partition(flat);
