@@ -14,48 +14,18 @@
 
 #include "core/instantiate/instance.hpp"
 #include "core/pipeline/pipeline.hpp"
+#include "tests/components/mechanics/event_runs.hpp"
 #include "tests/components/netlist_run.hpp"
 #include "tests/e2e/csv_table.hpp"
 
 namespace causeway::components::testing {
 namespace {
 
-struct FrictionRun {
-  e2e::CsvTable table;
-  long events = 0;
-};
-
-// Simulates CAUSEWAY_SOURCE_DIR/`relative_path` with event rows.
-FrictionRun simulate_path(const std::string& relative_path,
-                          const std::vector<instantiate::ParameterOverride>& overrides = {}) {
-  NetlistRun run = run_netlist(relative_path, /*event_rows=*/true, overrides);
-  return {std::move(run.table), static_cast<long>(run.result.events)};
-}
-
-// A netlist of tests/components/mechanics/netlists by its stem.
-FrictionRun simulate(const std::string& name,
-                     const std::vector<instantiate::ParameterOverride>& overrides = {}) {
-  return simulate_path("tests/components/mechanics/netlists/" + name + ".yaml", overrides);
-}
-
-// The first event instant (a pair of rows at one time) where `column` changes
-// from `from` to `to`; NaN when there is none. Returns the row after the event in `row`.
-double switch_time(const e2e::CsvTable& table, const std::string& column, double from, double to,
-                   size_t* row = nullptr) {
-  for (size_t r = 1; r < table.row_count(); ++r)
-    if (table.time(r) == table.time(r - 1) && table.value(r - 1, column) == from &&
-        table.value(r, column) == to) {
-      if (row) *row = r;
-      return table.time(r);
-    }
-  return std::nan("");
-}
-
 // --- Mechanics.Translational.Components.MassWithStopAndFriction ---
 
 TEST(MassWithStopAndFriction, StaysStuckExactlyBelowTheStaticFriction) {
   // 10 N on a mass with f0_max = 1.001*(5 + 10) N: no motion at all.
-  FrictionRun run = simulate("friction_stuck");
+  EventRun run = simulate("friction_stuck");
   const e2e::CsvTable& t = run.table;
   ASSERT_EQ(t.row_count(), 201u);
   for (size_t r = 0; r < t.row_count(); ++r) {
@@ -72,7 +42,7 @@ TEST(MassWithStopAndFriction, StaysStuckExactlyBelowTheStaticFriction) {
 
 TEST(MassWithStopAndFriction, BreaksAwayAndAcceleratesAgainstCoulombAndViscousFriction) {
   // 15 N from t0 = 0.5 s: m*a = F - F_Coulomb - F_prop*v with m = 2, F_Coulomb = 5, F_prop = 2.
-  FrictionRun run = simulate("friction_breakaway");
+  EventRun run = simulate("friction_breakaway");
   const e2e::CsvTable& t = run.table;
   const double t0 = 0.5, v_inf = 5.0, T = 1.0, m = 2.0;
   EXPECT_EQ(switch_time(t, "mass.mode", 0.0, 1.0), t0);  // Stuck -> Forward at the step itself
@@ -101,7 +71,7 @@ TEST(MassWithStopAndFriction, BreaksAwayAndAcceleratesAgainstCoulombAndViscousFr
 void expect_coast_to_rest(double v0, double m = 2.0, const std::string& netlist = "friction_coast") {
   // F_Coulomb = 6 N, no other force: decelerates at a = 6/m, stops at
   // v0*m/F_Coulomb (1 s for m = 2 kg) after s = v0^2*m/(2*F_Coulomb) (1.5 m).
-  FrictionRun run = simulate(netlist, {{"v0", std::to_string(v0)}, {"m", std::to_string(m)}});
+  EventRun run = simulate(netlist, {{"v0", std::to_string(v0)}, {"m", std::to_string(m)}});
   const e2e::CsvTable& t = run.table;
   const double direction = v0 > 0 ? 1.0 : -1.0, deceleration = 6.0 / m;
   const double stop_time = std::fabs(v0) / deceleration, stop_s = direction * v0 * v0 / (2.0 * deceleration);
@@ -155,7 +125,7 @@ TEST(MassWithStopAndFriction, HitsTheStopInelasticallyAndLeavesItWhenPulledBack)
   // v0 = 3 m/s, a = -1 m/s2; the right end (s + L/2) reaches smax = 1 m at
   // t1 = 3 - sqrt(7.2) with v = sqrt(7.2); v := 0 there. From t = 1 s a -10 N
   // pull: a = -9 m/s2 away from the stop.
-  FrictionRun run = simulate("friction_stop");
+  EventRun run = simulate("friction_stop");
   const e2e::CsvTable& t = run.table;
   const double t1 = 3.0 - std::sqrt(7.2), v1 = std::sqrt(7.2);
   size_t after = 0;
@@ -186,7 +156,7 @@ TEST(MassWithStopAndFriction, IsHeldAtTheStopByAPushAndLeavesWhenItReverses) {
   // 20 N into smax = 1 m (L = 0.2 m): a = 15 m/s2 until s = 0.9 m at
   // t1 = sqrt(0.12) s; then stuck at the stop with f = 20 N until the push
   // turns to -20 N at t = 1 s: a = -15 m/s2 backward.
-  FrictionRun run = simulate("friction_push_stop");
+  EventRun run = simulate("friction_push_stop");
   const e2e::CsvTable& t = run.table;
   const double t1 = std::sqrt(0.12);
   size_t after = 0;
@@ -217,7 +187,7 @@ TEST(MassWithStopAndFriction, StickSlipBreaksAwayAtTheStaticFrictionOfTheStribec
   // examples/mechanics/stick_slip.yaml: a spring (c = 100 N/m) pulled at
   // 0.1 m/s drags the mass; every stuck phase ends when the spring force
   // reaches f0_max = 1.001*(F_Coulomb + F_Stribeck) = 15.015 N.
-  FrictionRun run = simulate_path("examples/mechanics/stick_slip.yaml");
+  EventRun run = simulate_path("examples/mechanics/stick_slip.yaml");
   const e2e::CsvTable& t = run.table;
   std::vector<double> breakaways, sticks, stick_force;
   for (size_t r = 1; r < t.row_count(); ++r) {
@@ -253,7 +223,7 @@ void expect_brake_stop(double w0, double J = 2.0) {
   // J free at w0 until the brake closes at t = 1 s with mu*cgeo*fn_max =
   // 0.4*0.1*100 = 4 N.m: stops at 1 + J*|w0|/4 (6 s for J = 2 kg.m2) after
   // phi = w0 + J*w0*|w0|/8 (35 rad).
-  FrictionRun run = simulate("brake_stop", {{"w0", std::to_string(w0)}, {"J", std::to_string(J)}});
+  EventRun run = simulate("brake_stop", {{"w0", std::to_string(w0)}, {"J", std::to_string(J)}});
   const e2e::CsvTable& t = run.table;
   const double direction = w0 > 0 ? 1.0 : -1.0, deceleration = 4.0 / J;
   EXPECT_EQ(switch_time(t, "brake.mode", 2.0, direction), 1.0);  // Free -> sliding
@@ -300,7 +270,7 @@ TEST(Brake, StopsASmallInertiaAndLocksInBothDirections) {
 TEST(Brake, ExampleSpinsUpFreeAndBrakesToAStopAtTheAnalyticTime) {
   // examples/mechanics/brake_stop.yaml: 10 N.m on J = 1 kg.m2 for 2 s with the
   // brake open, then a 4 N.m brake: stops at 2 + 20/4 = 7 s, phi = 70 rad.
-  FrictionRun run = simulate_path("examples/mechanics/brake_stop.yaml");
+  EventRun run = simulate_path("examples/mechanics/brake_stop.yaml");
   const e2e::CsvTable& t = run.table;
   EXPECT_EQ(switch_time(t, "brake.mode", 2.0, 1.0), 2.0);
   size_t stop_row = 0;
@@ -322,7 +292,7 @@ TEST(Brake, ExampleSpinsUpFreeAndBrakesToAStopAtTheAnalyticTime) {
 TEST(BearingFriction, HoldsUntilThePeakTorqueThenSlidesAgainstItsTable) {
   // Drive torque = t on J = 0.5 kg.m2; tau_pos(0) = 2 N.m, peak = 1.5: stuck
   // until t = 3 s; then J*der(w) = t - 2 - 0.25*w, so w = 4*t - 16 + 4*exp(-(t - 3)/2).
-  FrictionRun run = simulate("bearing_breakaway");
+  EventRun run = simulate("bearing_breakaway");
   const e2e::CsvTable& t = run.table;
   EXPECT_NEAR(switch_time(t, "bearing.mode", 0.0, 1.0), 3.0, 1e-9);
   double largest_w = 0.0;
@@ -366,7 +336,7 @@ double forward_slide_end(double t0, double probe, double* w_at_probe) {
 TEST(BearingFriction, ExampleSticksAndSlipsInBothDirections) {
   // examples/mechanics/bearing_friction.yaml: drive 2*sin(pi*t) N.m, static
   // friction 1.5 N.m, sliding friction 1 + 0.2*|w| N.m, J = 1 kg.m2.
-  FrictionRun run = simulate_path("examples/mechanics/bearing_friction.yaml");
+  EventRun run = simulate_path("examples/mechanics/bearing_friction.yaml");
   const e2e::CsvTable& t = run.table;
   const double breakaway = std::asin(0.75) / M_PI;  // 2*sin(pi*t) = 1.5
   double w_probe = 0.0;

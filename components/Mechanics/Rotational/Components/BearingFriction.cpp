@@ -7,12 +7,7 @@ namespace causeway::components::rotational {
 BearingFriction::BearingFriction()
     : tau_pos(matrix_parameter("tau_pos", "", {{0.0, 1.0}},
                                "[w,tau] Positive sliding friction characteristic (w>=0)")),
-      smoothness(
-          enumeration_parameter("smoothness",
-                                {"LinearSegments", "ContinuousDerivative", "ConstantSegments",
-                                 "MonotoneContinuousDerivative1", "MonotoneContinuousDerivative2",
-                                 "ModifiedContinuousDerivative"},
-                                "LinearSegments", "Smoothness of interpolation in tau_pos table")),
+      smoothness(smoothness_parameter(*this, "Smoothness of interpolation in tau_pos table")),
       peak(parameter("peak", "", 1.0,
                      "Peak for maximum friction torque at w==0 (tau0_max = peak*tau_pos(0))")),
       shaft_(*this, flange_a, flange_b) {
@@ -28,8 +23,7 @@ BearingFriction::BearingFriction()
 }
 
 void BearingFriction::configure(const model::ParameterEvaluator& value) {
-  characteristic_.configure(tau_pos, value, where(),
-                            static_cast<symbolic::Smoothness>(static_cast<int>(value(smoothness))));
+  characteristic_.configure(tau_pos, value, where(), smoothness_of(value, smoothness));
   shaft_.configure(value);
 }
 

@@ -27,7 +27,7 @@
 // tau_pos is extrapolated through its last two rows (sliding_characteristic.hpp). While sliding
 // the bearing brakes with tau_pos(|w|) against the motion; it sticks when w
 // reaches 0 and breaks loose when the torque on it exceeds peak*tau_pos(0).
-#include "components/Mechanics/Rotational/Components/shaft_friction.hpp"
+#include "components/Mechanics/Common/housing_friction.hpp"
 #include "components/Mechanics/Rotational/Components/sliding_characteristic.hpp"
 #include "domains/mechanics/rotational/PartialTwoFlangesAndSupport.hpp"
 
@@ -43,7 +43,7 @@ class BearingFriction : public domains::rotational::PartialElementaryTwoFlangesA
   const model::ArrayParameter& tau_pos;
   model::Expr smoothness, peak;
   SlidingCharacteristic characteristic_;
-  ShaftFriction shaft_;
+  mechanics::HousingFriction<mechanics::RotationalHousing> shaft_;
   model::Expr phi, tau, w, a, lossPower;
 };
 

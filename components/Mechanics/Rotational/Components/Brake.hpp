@@ -1,19 +1,20 @@
 #pragma once
 // Mechanics.Rotational.Components.Brake: brake based on Coulomb friction
-// (MSL 4.0), with stick/slip by state events (friction_modes.hpp: MSL's
+// (MSL 4.0), with stick/slip by state events (housing_friction.hpp, friction_modes.hpp: MSL's
 // Rotational.Interfaces.PartialFriction).
 //   connectors  flange_a, flange_b (Flange_a, Flange_b);
 //               f_normalized (RealInput) normalized normal force 0..1;
 //               support (Support), only if useSupport;
 //               heatPort (Thermal HeatPort_a), only if useHeatPort
 //   parameters  mu_pos[:, 2] = [0, 0.5]  [w, mu] friction coefficient for w >= 0
+//               smoothness = LinearSegments   interpolation in mu_pos (Blocks.Types.Smoothness)
 //               peak               = 1     mu0_max = peak*mu_pos(0) (peak >= 1)
 //               cgeo       [m]     = 1     geometry constant (N*(r_o + r_i)/2 for N plates)
 //               fn_max     [N]     = 1     maximum normal force
 //               w_small    [rad/s] = 1e10  (PartialFriction)
 //               useSupport = false, useHeatPort = false
 //   variables   phi [rad], w [rad/s], a [rad/s2], tau [N.m] brake friction torque,
-//               mu0 friction coefficient for w = 0, fn [N] normal force, lossPower [W];
+//               mu friction coefficient, mu0 for w = 0, fn [N] normal force, lossPower [W];
 //               PartialFriction's w_relfric, a_relfric, tau0, tau0_max, free, sa,
 //               startForward, startBackward, locked, mode
 //   equations   mu0 = mu_pos(0)
@@ -22,19 +23,19 @@
 //               flange_a.tau + flange_b.tau - tau = 0
 //               fn = fn_max*f_normalized;  tau0 = mu0*cgeo*fn;  tau0_max = peak*tau0
 //               free = fn <= 0
-//               tau = if locked then sa else if free then 0 else cgeo*fn*(
-//                       if startForward or (not startBackward and pre(mode) == Forward)
-//                       then mu_pos(w) else -mu_pos(-w))
+//               mu = if startForward or (not startBackward and pre(mode) == Forward)
+//                    then mu_pos(w) else -mu_pos(-w)
+//               tau = if locked then sa else if free then 0 else mu*cgeo*fn
 //               lossPower = tau*w_relfric;  and PartialFriction's (friction_modes.hpp);
 //               support.tau = -flange_a.tau - flange_b.tau (useSupport, else phi_support = 0);
 //               heatPort.Q_flow = -lossPower (useHeatPort)
-// mu_pos is interpolated linearly and extrapolated through its last two rows
-// (Modelica.Math.tempInterpol1; sliding_characteristic.hpp).
+// mu_pos is interpolated with `smoothness` and extrapolated through its last
+// two rows (MSL's ExternalCombiTable1D; normal_force_friction.hpp).
 // A spinning shaft braked with f_normalized = 1 and a constant mu decelerates
 // at mu*cgeo*fn_max/J and stops for good at J*w0/(mu*cgeo*fn_max)
 // (as long as the other torques stay below peak*tau0).
-#include "components/Mechanics/Rotational/Components/shaft_friction.hpp"
-#include "components/Mechanics/Rotational/Components/sliding_characteristic.hpp"
+#include "components/Mechanics/Common/housing_friction.hpp"
+#include "components/Mechanics/Common/normal_force_friction.hpp"
 #include "domains/mechanics/rotational/PartialTwoFlangesAndSupport.hpp"
 
 namespace causeway::components::rotational {
@@ -46,11 +47,9 @@ class Brake : public domains::rotational::PartialElementaryTwoFlangesAndSupport2
   void equations(model::Equations& eq) const override;
 
  private:
-  const model::ArrayParameter& mu_pos;
-  model::Expr peak, cgeo, fn_max;
-  SlidingCharacteristic characteristic_;
-  ShaftFriction shaft_;
-  model::Expr phi, tau, w, a, mu0, fn, lossPower, f_normalized;
+  mechanics::NormalForceFriction plates_;
+  mechanics::HousingFriction<mechanics::RotationalHousing> shaft_;
+  model::Expr phi, tau, w, a, lossPower;
 };
 
 }  // namespace causeway::components::rotational

@@ -4,6 +4,21 @@
 
 namespace causeway::components::rotational {
 
+model::Expr smoothness_parameter(model::Component& owner, const std::string& description) {
+  std::vector<std::string> literals{"LinearSegments",
+                                    "ContinuousDerivative",
+                                    "ConstantSegments",
+                                    "MonotoneContinuousDerivative1",
+                                    "MonotoneContinuousDerivative2",
+                                    "ModifiedContinuousDerivative"};
+  std::string text = description + " (";
+  for (std::size_t k = 0; k < literals.size(); ++k) text += (k ? ", " : "") + literals[k];
+  model::Parameter& p = owner.add_parameter("smoothness", "", model::Expr(1.0), text + ")");
+  p.is_integer = true;
+  p.literals = std::move(literals);
+  return p.expr();
+}
+
 void SlidingCharacteristic::configure(const model::ArrayParameter& table,
                                       const model::ParameterEvaluator& value,
                                       const SourceLocation& where,

@@ -12,6 +12,14 @@
 
 namespace causeway::components::rotational {
 
+// MSL's `parameter Blocks.Types.Smoothness smoothness = LinearSegments` of
+// a friction table, declared in `owner` (1-based literal index, as Smoothness).
+model::Expr smoothness_parameter(model::Component& owner, const std::string& description);
+inline symbolic::Smoothness smoothness_of(const model::ParameterEvaluator& value,
+                                          const model::Expr& smoothness) {
+  return static_cast<symbolic::Smoothness>(static_cast<int>(value(smoothness)));
+}
+
 class SlidingCharacteristic {
  public:
   // Checks the table (two columns, w ascending from 0 or above) and keeps it.
