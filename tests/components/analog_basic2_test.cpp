@@ -384,7 +384,7 @@ outputs: [L.i, L.Psi, L.Lact]
 TEST(IdealOpAmp3Pin, InvertingAmplifierGainIsMinusR2OverR1) {
   // The example: ExpSineVoltage into R1 = 1 kOhm, R2 = 4.7 kOhm feedback,
   // a VCC stage after the op amp, and a saw tooth across a transformer.
-  const NetlistRun run = run_netlist("examples/electrical/msl_InvertingAmplifierExpSine.yaml");
+  const NetlistRun run = run_netlist("examples/electrical/inverting_amplifier_expsine.yaml");
   const e2e::CsvTable& t = run.table;
   ASSERT_GT(t.row_count(), 100u);
   for (std::size_t row = 0; row < t.row_count(); ++row) {
