@@ -64,6 +64,7 @@ solve::DaeProblem::AfterEvent CompiledDae::handle_event(double t, double* y, dou
   if (!events_) return AfterEvent::kRestart;
   bool solve_continuous = events_->handle_event(t, y, yp, roots_found);
   load_discrete_values();
+  if (!solve_continuous) events_->check_assertions(t, y, yp, /*at_start=*/false);
   return solve_continuous ? AfterEvent::kSolveAndContinue : AfterEvent::kDone;
 }
 

@@ -129,6 +129,8 @@ EventProgram::EventProgram(const analysis::DaeForm& form) : form_(form), layout_
       branches.push_back(std::move(out));
     }
     when_memory_.emplace_back(branches.size(), false);
+    for (std::size_t b = 0; b < block.branches.size(); ++b)
+      if (block.branches[b].assertion) assertions_.emplace_back(whens_.size(), b);
     whens_.push_back(std::move(branches));
   }
   for (std::size_t p = 0; p < h.pre_values.size(); ++p) {

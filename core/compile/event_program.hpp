@@ -4,6 +4,7 @@
 // relations on time alone, and the event iteration — discrete equations and
 // when clauses evaluated until the discrete values no longer change, pre()
 // updated between rounds, reinit applied to states.
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -54,6 +55,15 @@ class EventProgram {
   // Whether a relation's value now differs from its clear sign at (t, y, yp).
   bool relations_changed(double t, const double* y, const double* yp);
   std::string changed_relation() const;
+
+  // assert() (Modelica 8.3.7), at a consistent point: the start, or the end
+  // of an event (its relations make the instant a condition fails an event).
+  // The first error-level assertion violated throws: a ModelError naming it at
+  // the start, SolverError::stopped_by_model later. A warning-level one goes
+  // to `warn` each time it becomes violated.
+  void check_assertions(double t, const double* y, const double* yp, bool at_start);
+  void on_assertion_warning(std::function<void(const std::string&)> warn) { warn_ = std::move(warn); }
+  bool has_assertions() const { return !assertions_.empty(); }
 
   static constexpr int kMaxIterations = 50;
 
@@ -128,6 +138,10 @@ class EventProgram {
     std::vector<double> reinit_sign;
   };
   std::vector<std::vector<BranchOutputs>> whens_;
+  // assert(): when block and branch, and whether it is violated now.
+  std::vector<std::pair<std::size_t, std::size_t>> assertions_;
+  std::vector<bool> assertion_violated_;
+  std::function<void(const std::string&)> warn_;
   std::vector<std::vector<bool>> when_memory_;  // each branch condition's value before this event
   std::vector<std::pair<std::size_t, std::size_t>> continuous_pre_;  // pre index, output
   std::vector<std::pair<std::size_t, std::size_t>> discrete_pre_;    // pre index, value index

@@ -4,10 +4,12 @@
 // equations and when clauses that assign them. Everything discrete appears in
 // the continuous equations as a symbol whose value is constant between events
 // (Modelica 8.5: relations keep their value between events).
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/common/source_location.hpp"
+#include "core/model/equation.hpp"
 #include "core/model/variable.hpp"
 #include "core/symbolic/expr.hpp"
 
@@ -59,7 +61,8 @@ struct WhenAssignment {
 // when condition then ... elsewhen ... end when. Branches are tried in order;
 // a branch fires when its condition becomes true (was false at pre).
 struct WhenBranch {
-  symbolic::Expr condition;
+  symbolic::Expr condition;  // of an assert(): its violation
+  std::optional<model::AssertionInfo> assertion;
   std::vector<WhenAssignment> assignments;
   std::vector<WhenAssignment> reinits;  // variable: a state
   std::string origin;

@@ -248,6 +248,9 @@ HybridSystem partition(flatten::FlatSystem& flat) {
     branch.origin = w.origin;
     branch.where = w.where;
     branch.text = w.text.empty() ? symbolic::to_modelica(w.condition) : w.text;
+    branch.assertion = w.assertion;
+    // An assertion's text is the condition that must hold, not its violation.
+    if (w.assertion && w.text.empty()) branch.text = symbolic::to_modelica(w.condition.arg(0));
     for (const auto& e : w.equations)
       branch.assignments.push_back({e.lhs.symbol_id(), rewriter.rewrite(e.rhs, w.origin, w.where)});
     for (const auto& r : w.reinits)

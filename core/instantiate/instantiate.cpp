@@ -155,6 +155,7 @@ class Instantiator {
     clause.origin = scope.component().path();
     clause.where = w.where;
     clause.text = w.condition_text;
+    if (w.assertion_message) clause.assertion = model::AssertionInfo{*w.assertion_message, w.assertion_warning};
     for (const auto& statement : w.body) {
       if (statement.equation) {
         clause.equations.push_back(equation(*statement.equation, scope));

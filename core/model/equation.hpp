@@ -1,6 +1,7 @@
 #pragma once
 // An equation lhs = rhs, with where it came from for diagnostics.
 //   eq.add(C * der(v) == i);     // operator== on expressions builds an equation
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,16 @@ struct Reinit {
   symbolic::Expr value;
 };
 
+// assert(condition, message, level) (Modelica 8.3.7), carried by a when
+// clause whose condition is the violation (`not condition`): its relations
+// become zero-crossing functions like any when condition's, so the instant the
+// condition fails is located. An error stops the run there; a warning is
+// reported and the run goes on.
+struct AssertionInfo {
+  std::string message;
+  bool warning = false;  // AssertionLevel.warning
+};
+
 // when condition then equations; reinits; elsewhen ... end when (Modelica 8.3.5).
 // The equations assign discrete variables (lhs) when the condition becomes true.
 struct WhenClause {
@@ -35,6 +46,7 @@ struct WhenClause {
   std::string origin;
   SourceLocation where;
   std::string text;  // the condition as written
+  std::optional<AssertionInfo> assertion;  // set: an assert(), no equations, no elsewhen
 };
 
 // Collects equations while a component states them.
@@ -42,6 +54,14 @@ class Equations {
  public:
   void add(Equation equation) { list_.push_back(std::move(equation)); }
   void add_when(WhenClause clause) { whens_.push_back(std::move(clause)); }
+  // assert(condition, message): `text` is the condition as written.
+  void add_assert(symbolic::Expr condition, std::string message, bool warning = false, std::string text = {}) {
+    WhenClause clause;
+    clause.condition = symbolic::Expr::create(symbolic::Op::Not, {condition});
+    clause.text = std::move(text);
+    clause.assertion = AssertionInfo{std::move(message), warning};
+    whens_.push_back(std::move(clause));
+  }
   // An initial equation (Modelica's `initial equation`, e.g. of initType).
   void add_initial(Equation equation) { initial_.push_back(std::move(equation)); }
   std::vector<Equation>& list() { return list_; }

@@ -11,6 +11,7 @@ causeway_library(causeway_netlist
     value.cpp
     flow_scalars.cpp
     yaml_support.cpp
+    assertion_syntax.cpp
     netlist_reader.cpp
     imports.cpp
   DEPENDS causeway_common causeway_symbolic yaml-cpp fmt::fmt)

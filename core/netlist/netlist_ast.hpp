@@ -131,6 +131,10 @@ struct WhenDecl {
   std::vector<WhenStatement> body;
   std::vector<WhenDecl> elsewhen;  // in order; their own elsewhen lists stay empty
   SourceLocation where;            // the `when` key
+  // `assert(c, "message"[, AssertionLevel.warning])` written as an equation:
+  // `condition` is `not c`, the body is empty (model::AssertionInfo).
+  std::optional<std::string> assertion_message;
+  bool assertion_warning = false;
 };
 
 // An entry of `equations`: a string equation or a when block.

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/netlist/assertion_syntax.hpp"
 #include "core/netlist/flow_scalars.hpp"
 #include "core/netlist/source_text.hpp"
 #include "core/netlist/units.hpp"
@@ -289,10 +290,15 @@ class ModelReader {
   EquationDecl equation_entry(const YAML::Node& node) const {
     EquationDecl decl;
     decl.where = doc_.location(node);
-    if (node.IsMap())
+    if (node.IsMap()) {
       decl.when = when(node, true);
+      return decl;
+    }
+    Located<std::string> text = doc_.scalar(node, "an equation");
+    if (is_assertion(text.value))
+      decl.when = parse_assertion(text.value, text.where);
     else
-      decl.equation = equation(node, "an equation");
+      decl.equation = parse_equation(text.value, text.where);
     return decl;
   }
 

@@ -181,6 +181,8 @@ SimulationResult simulate(BuiltModel& model, const SimulationOptions& options) {
     options.note("start values of " + moved + " moved from 0 to 1: an equation is not finite at 0 "
                  "(give them start values to choose)");
   initial.split(x, y, yp);
+  if (options.note) events.on_assertion_warning(options.note);
+  events.check_assertions(integration.start_time, y.data(), yp.data(), /*at_start=*/true);
   events.start_delay_history(integration.start_time, y.data(), yp.data());
   if (events.has_delays()) {
     // A step never longer than the shortest delay: it reads recorded history only.

@@ -21,4 +21,13 @@ SolverError::SolverError(double time, std::string reason, std::vector<std::strin
       reason(std::move(reason)),
       suspects(std::move(suspects)) {}
 
+SolverError::SolverError(Stopped, double time, std::string reason)
+    : std::runtime_error(fmt::format("stopped at t = {:.6g} s: {}", time, reason)),
+      time(time),
+      reason(std::move(reason)) {}
+
+SolverError SolverError::stopped_by_model(double time, std::string reason) {
+  return SolverError(Stopped{}, time, std::move(reason));
+}
+
 }  // namespace causeway::solve

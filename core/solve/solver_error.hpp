@@ -13,10 +13,18 @@ class SolverError : public std::runtime_error {
   // what(): "solver failed at t = 0.001234 s: <reason>; largest errors in: a, b, c"
   // (the last part only when suspects is not empty).
   SolverError(double time, std::string reason, std::vector<std::string> suspects = {});
+  // The model itself stopped the run (a failed assert()): what() reads
+  // "stopped at t = 0.35 s: <reason>"; the exit status and the partial
+  // results are those of a solver failure.
+  static SolverError stopped_by_model(double time, std::string reason);
 
   double time;                        // simulation time reached when the solver failed
   std::string reason;                 // the solver's own diagnosis, e.g. the IDA flag
   std::vector<std::string> suspects;  // unknowns with the largest weighted local error
+
+ private:
+  struct Stopped {};
+  SolverError(Stopped, double time, std::string reason);
 };
 
 }  // namespace causeway::solve

@@ -7,4 +7,5 @@ causeway_test(netlist_tests
     value_test.cpp
     flow_scalars_test.cpp
     netlist_reader_test.cpp
+    assertion_syntax_test.cpp
   DEPENDS causeway_netlist)

@@ -1,0 +1,21 @@
+#pragma once
+// assert(condition, "message") and assert(condition, "message",
+// AssertionLevel.warning) written as an entry of `equations` (Modelica 8.3.7).
+// The expression grammar has no strings, so the call is taken apart here: the
+// condition before the quoted message, the level after it.
+#include <optional>
+#include <string_view>
+
+#include "core/common/source_location.hpp"
+#include "core/netlist/netlist_ast.hpp"
+
+namespace causeway::netlist {
+
+// True if `text` is a call of assert (an entry to parse with parse_assertion).
+bool is_assertion(std::string_view text);
+
+// The assertion as a when block on its violation, `not condition`, with an
+// empty body and the message set. ModelError at the column of what is wrong.
+WhenDecl parse_assertion(std::string_view text, const SourceLocation& where);
+
+}  // namespace causeway::netlist
