@@ -1,7 +1,6 @@
 #include "components/Blocks/Sources/ExpSine.hpp"
 
-#include <numbers>
-
+#include "components/Blocks/Sources/waveforms.hpp"
 #include "core/model/registry.hpp"
 
 namespace causeway::components::blocks {
@@ -14,11 +13,7 @@ ExpSine::ExpSine() {
 }
 
 void ExpSine::equations(model::Equations& eq) const {
-  using symbolic::Expr;
-  Expr elapsed = Expr::time() - startTime;
-  Expr wave =
-      amplitude * exp(-elapsed * damping) * sin(2.0 * std::numbers::pi * f * elapsed + phase);
-  eq.add(y == offset + if_then_else(less(Expr::time(), startTime), 0.0, wave));
+  eq.add(y == expsine_waveform(amplitude, f, phase, damping, offset, startTime));
 }
 
 CAUSEWAY_COMPONENT(ExpSine, "Blocks.Sources.ExpSine",

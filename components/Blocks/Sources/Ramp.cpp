@@ -1,5 +1,6 @@
 #include "components/Blocks/Sources/Ramp.hpp"
 
+#include "components/Blocks/Sources/waveforms.hpp"
 #include "core/model/registry.hpp"
 
 namespace causeway::components::blocks {
@@ -10,11 +11,7 @@ Ramp::Ramp() {
 }
 
 void Ramp::equations(model::Equations& eq) const {
-  using symbolic::Expr;
-  Expr t = Expr::time();
-  Expr rising =
-      if_then_else(less(t, startTime + duration), (t - startTime) * height / duration, height);
-  eq.add(y == offset + if_then_else(less(t, startTime), 0.0, rising));
+  eq.add(y == ramp_waveform(height, duration, offset, startTime));
 }
 
 CAUSEWAY_COMPONENT(Ramp, "Blocks.Sources.Ramp",

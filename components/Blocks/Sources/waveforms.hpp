@@ -2,7 +2,8 @@
 // The signal shapes shared by the Blocks.Sources blocks and the electrical
 // sources built on them (MSL 4.0 drives StepVoltage with Blocks.Sources.Step,
 // SineVoltage with Blocks.Sources.Sine, TrapezoidVoltage with
-// Blocks.Sources.Trapezoid). Each is `offset` before `startTime`.
+// Blocks.Sources.Trapezoid, ...): each formula is stated here once. Each is
+// `offset` before `startTime`.
 #include <numbers>
 
 #include "core/model/component.hpp"
@@ -25,6 +26,65 @@ inline symbolic::Expr sine_waveform(const symbolic::Expr& amplitude, const symbo
   using symbolic::Expr;
   Expr wave = amplitude * sin(2.0 * std::numbers::pi * f * (Expr::time() - startTime) + phase);
   return offset + if_then_else(less(Expr::time(), startTime), 0.0, wave);
+}
+
+// offset + (if time < startTime then 0
+//           else if time < startTime + duration then (time - startTime)*height/duration
+//           else height)
+inline symbolic::Expr ramp_waveform(const symbolic::Expr& height, const symbolic::Expr& duration,
+                                    const symbolic::Expr& offset,
+                                    const symbolic::Expr& startTime) {
+  using symbolic::Expr;
+  const Expr t = Expr::time();
+  const Expr rising =
+      if_then_else(less(t, startTime + duration), (t - startTime) * height / duration, height);
+  return offset + if_then_else(less(t, startTime), 0.0, rising);
+}
+
+// offset + (if time < startTime then 0
+//           else amplitude*cos(2*pi*f*(time - startTime) + phase))
+inline symbolic::Expr cosine_waveform(const symbolic::Expr& amplitude, const symbolic::Expr& f,
+                                      const symbolic::Expr& phase, const symbolic::Expr& offset,
+                                      const symbolic::Expr& startTime) {
+  using symbolic::Expr;
+  const Expr t = Expr::time();
+  const Expr wave = amplitude * cos(2.0 * std::numbers::pi * f * (t - startTime) + phase);
+  return offset + if_then_else(less(t, startTime), 0.0, wave);
+}
+
+// offset + (if time < startTime then 0
+//           else amplitude*exp(-(time - startTime)*damping)
+//                *sin(2*pi*f*(time - startTime) + phase))
+inline symbolic::Expr expsine_waveform(const symbolic::Expr& amplitude, const symbolic::Expr& f,
+                                       const symbolic::Expr& phase, const symbolic::Expr& damping,
+                                       const symbolic::Expr& offset,
+                                       const symbolic::Expr& startTime) {
+  using symbolic::Expr;
+  const Expr t = Expr::time();
+  const Expr elapsed = t - startTime;
+  const Expr wave =
+      amplitude * exp(-elapsed * damping) * sin(2.0 * std::numbers::pi * f * elapsed + phase);
+  return offset + if_then_else(less(t, startTime), 0.0, wave);
+}
+
+// Blocks.Sources.Exponentials, T = time - startTime:
+//   offset + (if T < 0 then 0
+//             else if T < riseTime then outMax*(1 - exp(-T/riseTimeConst))
+//             else y_riseTime*exp(-(T - riseTime)/fallTimeConst)),
+//   y_riseTime = outMax*(1 - exp(-riseTime/riseTimeConst)).
+inline symbolic::Expr exponentials_waveform(const symbolic::Expr& outMax,
+                                            const symbolic::Expr& riseTime,
+                                            const symbolic::Expr& riseTimeConst,
+                                            const symbolic::Expr& fallTimeConst,
+                                            const symbolic::Expr& offset,
+                                            const symbolic::Expr& startTime) {
+  using symbolic::Expr;
+  const Expr t = Expr::time();
+  const Expr y_riseTime = outMax * (1.0 - exp(-riseTime / riseTimeConst));
+  const Expr rising = outMax * (1.0 - exp(-(t - startTime) / riseTimeConst));
+  const Expr falling = y_riseTime * exp(-(t - startTime - riseTime) / fallTimeConst);
+  return offset + if_then_else(less(t, startTime), 0.0,
+                               if_then_else(less(t, startTime + riseTime), rising, falling));
 }
 
 // Blocks.Sources.Trapezoid's parameters (TrapezoidVoltage passes V as amplitude).

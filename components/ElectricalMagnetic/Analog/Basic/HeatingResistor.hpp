@@ -15,8 +15,10 @@
 //               LossPower = v*i
 //               T_heatPort = heatPort.T;  heatPort.Q_flow = -LossPower   (useHeatPort)
 //               T_heatPort = T                                        (otherwise)
+#include <optional>
+
+#include "components/ElectricalMagnetic/Analog/Interfaces/ConditionalHeatPort.hpp"
 #include "domains/electrical/OnePort.hpp"
-#include "domains/thermal/HeatPort.hpp"
 
 namespace causeway::components::electrical {
 
@@ -27,8 +29,8 @@ class HeatingResistor : public domains::electrical::OnePort {
   void equations(model::Equations& eq) const override;
 
  private:
-  domains::thermal::HeatPort_a* heatPort_ = nullptr;  // set by configure() if useHeatPort
-  model::Expr R_ref, T_ref, alpha, useHeatPort, T, R, LossPower, T_heatPort;
+  model::Expr R_ref, T_ref, alpha, R;
+  std::optional<ConditionalHeatPort> heat_;  // declared after R, which precedes LossPower
 };
 
 }  // namespace causeway::components::electrical

@@ -3,8 +3,9 @@
 namespace causeway::components::electrical {
 
 ConditionalHeatPort::ConditionalHeatPort(model::Component& owner, const model::Expr& T_default,
-                                         bool T_final)
-    : owner_(owner), port_(owner) {
+                                         bool T_final, Kind kind)
+    : owner_(owner), kind_(kind), port_(owner) {
+  if (kind == Kind::Heating) owner.find_parameter("useHeatPort")->binding = model::Expr(1.0);
   T_ = T_final ? T_default
                : owner.add_parameter("T", "K", T_default,
                                      "Fixed device temperature if useHeatPort = false")
@@ -16,7 +17,7 @@ ConditionalHeatPort::ConditionalHeatPort(model::Component& owner, const model::E
 
 void ConditionalHeatPort::configure(const model::ParameterEvaluator& value) {
   port_.configure(value);
-  if (!port_.enabled()) {
+  if (!port_.enabled() && kind_ == Kind::Conditional) {
     T_heatPort_ = owner_.add_parameter("T_heatPort", "K", T_, "Temperature of heatPort (= T)").expr();
     return;
   }
@@ -29,7 +30,10 @@ void ConditionalHeatPort::configure(const model::ParameterEvaluator& value) {
 }
 
 void ConditionalHeatPort::equations(model::Equations& eq) const {
-  if (!port_.enabled()) return;
+  if (!port_.enabled()) {
+    if (kind_ == Kind::Heating) eq.add(T_heatPort_ == T_);
+    return;
+  }
   eq.add(T_heatPort_ == port_.port()->T);
   port_.equations(eq, loss_power_);
 }

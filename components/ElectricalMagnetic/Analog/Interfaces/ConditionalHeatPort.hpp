@@ -16,6 +16,10 @@
 // With the port off, T_heatPort is declared as a parameter bound to T rather
 // than a variable with T_heatPort = T: the same value under the same name,
 // known when the model is built.
+//
+// Kind::Heating is MSL's HeatingResistor and HeatingDiode, which extend it
+// with useHeatPort = true: useHeatPort defaults to true and, with the port
+// off, T_heatPort is a variable [K] (start 293.15) with T_heatPort = T.
 #include "components/Thermal/HeatTransfer/Interfaces/conditional_heat_port.hpp"
 #include "core/model/component.hpp"
 
@@ -23,13 +27,16 @@ namespace causeway::components::electrical {
 
 class ConditionalHeatPort {
  public:
+  enum class Kind { Conditional, Heating };
   // T_default: the default of the fixed device temperature T.
   // T_final: MSL's `final T = T_default`, no parameter T to modify.
-  ConditionalHeatPort(model::Component& owner, const model::Expr& T_default, bool T_final = false);
+  ConditionalHeatPort(model::Component& owner, const model::Expr& T_default, bool T_final = false,
+                      Kind kind = Kind::Conditional);
   // Makes the heat port and T_heatPort (from the owner's configure()).
   void configure(const model::ParameterEvaluator& value);
   bool enabled() const { return port_.enabled(); }
-  // The port's two equations, when it is enabled.
+  // The port's two equations, when it is enabled (Kind::Heating without the
+  // port: T_heatPort = T).
   void equations(model::Equations& eq) const;
 
   const model::Expr& LossPower() const { return loss_power_; }
@@ -38,6 +45,7 @@ class ConditionalHeatPort {
 
  private:
   model::Component& owner_;
+  Kind kind_;
   thermal::ConditionalHeatPort port_;  // useHeatPort, heatPort, Q_flow = -LossPower
   model::Expr T_, loss_power_, T_heatPort_;
 };

@@ -26,34 +26,23 @@ HeatingDiode::HeatingDiode() {
   N = parameter("N", "", 1.0, "Emission coefficient");
   TNOM = parameter("TNOM", "K", 300.15, "Parameter measurement temperature");
   XTI = parameter("XTI", "", 3.0, "Temperature exponent of saturation current");
-  useHeatPort = boolean_parameter("useHeatPort", true, "= true, if heatPort is enabled");
-  T = parameter("T", "K", 293.15, "Fixed device temperature if useHeatPort = false");
   vt_t = variable("vt_t", "V", {.description = "Temperature voltage (= k*T_heatPort/q)"});
   id = variable("id", "A", {.description = "Diode current (MSL: exlin(v/(N*vt_t)) - 1, unit A)"});
-  LossPower =
-      variable("LossPower", "W", {.description = "Loss power leaving component via heatPort"});
-  T_heatPort =
-      variable("T_heatPort", "K", {.start = 293.15, .description = "Temperature of heatPort"});
+  // MSL: extends ConditionalHeatPort(useHeatPort = true), T = 293.15
+  heat_.emplace(*this, model::Expr(293.15), /*T_final=*/false, ConditionalHeatPort::Kind::Heating);
 }
 
-void HeatingDiode::configure(const model::ParameterEvaluator& value) {
-  if (value(useHeatPort) != 0.0) heatPort_ = &connector<domains::thermal::HeatPort_a>("heatPort");
-}
+void HeatingDiode::configure(const model::ParameterEvaluator& value) { heat_->configure(value); }
 
 void HeatingDiode::equations(model::Equations& eq) const {
+  const model::Expr& T_heatPort = heat_->T_heatPort();
   OnePort::equations(eq);
   eq.add(vt_t == kBoltzmann * T_heatPort / kElementaryCharge);
   eq.add(id == exlin(v / (N * vt_t), Maxexp) - 1.0);
   model::Expr activation = exp((T_heatPort / TNOM - 1.0) * EG / (N * vt_t));
   eq.add(i == Ids * id * pow(T_heatPort / TNOM, XTI / N) * activation + v / R);
-  eq.add(LossPower == i * v);
-  // MSL ConditionalHeatPort: without the port, the device sits at T.
-  if (!heatPort_) {
-    eq.add(T_heatPort == T);
-    return;
-  }
-  eq.add(T_heatPort == heatPort_->T);
-  eq.add(heatPort_->Q_flow == -LossPower);
+  eq.add(heat_->LossPower() == i * v);
+  heat_->equations(eq);
 }
 
 CAUSEWAY_COMPONENT(HeatingDiode, "ElectricalMagnetic.Analog.Semiconductors.HeatingDiode",

@@ -25,8 +25,10 @@
 //   (continuous with its first derivative), k = 1.380649e-23 J/K and
 //   q = 1.602176634e-19 C (Modelica.Constants, exact in the 2019 SI).
 // MSL's protected helpers htemp (= T_heatPort), aux and auxp are inlined.
+#include <optional>
+
+#include "components/ElectricalMagnetic/Analog/Interfaces/ConditionalHeatPort.hpp"
 #include "domains/electrical/OnePort.hpp"
-#include "domains/thermal/HeatPort.hpp"
 
 namespace causeway::components::electrical {
 
@@ -37,8 +39,8 @@ class HeatingDiode : public domains::electrical::OnePort {
   void equations(model::Equations& eq) const override;
 
  private:
-  domains::thermal::HeatPort_a* heatPort_ = nullptr;  // set by configure() if useHeatPort
-  model::Expr Ids, Maxexp, R, EG, N, TNOM, XTI, useHeatPort, T, vt_t, id, LossPower, T_heatPort;
+  model::Expr Ids, Maxexp, R, EG, N, TNOM, XTI, vt_t, id;
+  std::optional<ConditionalHeatPort> heat_;  // declared after id, which precedes LossPower
 };
 
 }  // namespace causeway::components::electrical

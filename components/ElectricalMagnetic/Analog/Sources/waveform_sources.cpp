@@ -1,7 +1,5 @@
 #include "components/ElectricalMagnetic/Analog/Sources/waveform_sources.hpp"
 
-#include <numbers>
-
 #include "components/ElectricalMagnetic/Analog/Ideal/ideal_curve.hpp"
 
 namespace causeway::components::electrical {
@@ -49,10 +47,7 @@ RampSource::RampSource(SourceForm form) : WaveformSource(form) {
 }
 
 void RampSource::equations(model::Equations& eq) const {
-  const Expr t = Expr::time();
-  const Expr rising =
-      if_then_else(less(t, startTime + duration), (t - startTime) * height / duration, height);
-  source_equations(eq, offset + if_then_else(less(t, startTime), 0.0, rising));
+  source_equations(eq, blocks::ramp_waveform(height, duration, offset, startTime));
 }
 
 SineSource::SineSource(SourceForm form) : WaveformSource(form) {
@@ -74,9 +69,7 @@ CosineSource::CosineSource(SourceForm form) : WaveformSource(form) {
 }
 
 void CosineSource::equations(model::Equations& eq) const {
-  const Expr t = Expr::time();
-  const Expr wave = amplitude * cos(2.0 * std::numbers::pi * f * (t - startTime) + phase);
-  source_equations(eq, offset + if_then_else(less(t, startTime), 0.0, wave));
+  source_equations(eq, blocks::cosine_waveform(amplitude, f, phase, offset, startTime));
 }
 
 ExpSineSource::ExpSineSource(SourceForm form) : WaveformSource(form) {
@@ -88,11 +81,8 @@ ExpSineSource::ExpSineSource(SourceForm form) : WaveformSource(form) {
 }
 
 void ExpSineSource::equations(model::Equations& eq) const {
-  const Expr t = Expr::time();
-  const Expr elapsed = t - startTime;
-  const Expr wave =
-      amplitude * exp(-elapsed * damping) * sin(2.0 * std::numbers::pi * f * elapsed + phase);
-  source_equations(eq, offset + if_then_else(less(t, startTime), 0.0, wave));
+  source_equations(eq,
+                   blocks::expsine_waveform(amplitude, f, phase, damping, offset, startTime));
 }
 
 ExponentialsSource::ExponentialsSource(SourceForm form) : WaveformSource(form) {
@@ -105,13 +95,8 @@ ExponentialsSource::ExponentialsSource(SourceForm form) : WaveformSource(form) {
 }
 
 void ExponentialsSource::equations(model::Equations& eq) const {
-  const Expr t = Expr::time();
-  const Expr y_riseTime = outMax * (1.0 - exp(-riseTime / riseTimeConst));
-  const Expr rising = outMax * (1.0 - exp(-(t - startTime) / riseTimeConst));
-  const Expr falling = y_riseTime * exp(-(t - startTime - riseTime) / fallTimeConst);
-  source_equations(
-      eq, offset + if_then_else(less(t, startTime), 0.0,
-                                if_then_else(less(t, startTime + riseTime), rising, falling)));
+  source_equations(eq, blocks::exponentials_waveform(outMax, riseTime, riseTimeConst,
+                                                       fallTimeConst, offset, startTime));
 }
 
 SawToothSource::SawToothSource(SourceForm form) : WaveformSource(form) {
