@@ -183,26 +183,7 @@ struct CoupledRL {
 TEST(Transformer, CoupledRLStepMatchesTheMatrixExponential) {
   // Primary: 1 V step through R1 = 1 Ohm; secondary loaded by R2 = 4 Ohm
   // (p2 to R2.p, R2.n to n2): v2 = -R2*i2.
-  const AnalogRun run = run_circuit("transformer_coupled", R"(
-model: TransformerCoupledRL
-uses: [ElectricalMagnetic.Analog.Basic, ElectricalMagnetic.Analog.Sources]
-components:
-  E: {type: StepVoltage, V: 1}
-  R1: {type: Resistor, R: 1}
-  T: {type: Transformer, L1: 10 mH, L2: 40 mH, M: 16 mH}
-  R2: {type: Resistor, R: 4}
-  G: {type: Ground}
-connections:
-  - [E.p, R1.p]
-  - [R1.n, T.p1]
-  - [T.n1, E.n, G.p, T.n2, R2.n]
-  - [T.p2, R2.p]
-initial:
-  - T.i1 = 0
-  - T.i2 = 0
-experiment: {startTime: 0, stopTime: 60 ms, interval: 0.25 ms, tolerance: 1e-10}
-outputs: [T.v1, T.v2, T.i1, T.i2, T.dv]
-)");
+  const AnalogRun run = run_circuit("transformer_coupled", coupled_rl_transformer("60 ms", "[T.v1, T.v2, T.i1, T.i2, T.dv]"));
   const e2e::CsvTable& t = run.table;
   const CoupledRL by_hand{10e-3, 40e-3, 16e-3, 1.0, 4.0, 1.0};
   // Eigenvalues -500/s and -55.6/s; the secondary current peaks near 5 ms.

@@ -141,26 +141,7 @@ R2 p2 0 4
 .meas tran i2_30 FIND I(L2) AT=30m
 .end
 )");
-  const AnalogRun run = run_circuit("transformer_spice", R"(
-model: TransformerCoupledRL
-uses: [ElectricalMagnetic.Analog.Basic, ElectricalMagnetic.Analog.Sources]
-components:
-  E: {type: StepVoltage, V: 1}
-  R1: {type: Resistor, R: 1}
-  T: {type: Transformer, L1: 10 mH, L2: 40 mH, M: 16 mH}
-  R2: {type: Resistor, R: 4}
-  G: {type: Ground}
-connections:
-  - [E.p, R1.p]
-  - [R1.n, T.p1]
-  - [T.n1, E.n, G.p, T.n2, R2.n]
-  - [T.p2, R2.p]
-initial:
-  - T.i1 = 0
-  - T.i2 = 0
-experiment: {startTime: 0, stopTime: 30 ms, interval: 0.25 ms, tolerance: 1e-10}
-outputs: [T.i1, T.i2]
-)");
+  const AnalogRun run = run_circuit("transformer_spice", coupled_rl_transformer("30 ms", "[T.i1, T.i2]"));
   const e2e::CsvTable& t = run.table;
   // SPICE ramps the step over 1 ns, which shifts its currents by ~1e-9 relative.
   for (const auto& [suffix, time] : {std::pair{"2", 2e-3}, {"5", 5e-3}, {"30", 30e-3}}) {
