@@ -80,4 +80,14 @@ model::Expr NormalForceFriction::sliding_mu(int table, const FrictionModes& mode
                                    if_then_else(was_forward, forward, backward)));
 }
 
+model::Expr NormalForceFriction::pressed_plates(model::Equations& eq, int table, const FrictionModes& modes,
+                                                const model::Expr& w, double start_backward_sign) const {
+  eq.add(fn == fn_max * f_normalized);
+  eq.add(modes.tau0 == mu0 * cgeo * fn);
+  eq.add(modes.tau0_max == peak * modes.tau0);
+  eq.add(modes.free == less_equal(fn, 0.0));
+  eq.add(mu == sliding_mu(table, modes, w, start_backward_sign));
+  return mu * cgeo * fn;
+}
+
 }  // namespace causeway::components::mechanics

@@ -39,6 +39,12 @@ class NormalForceFriction {
   // MSL's mu from table_signs (above) for relative speed `w`.
   static model::Expr sliding_mu(int table, const FrictionModes& modes, const model::Expr& w,
                                 double start_backward_sign);
+  // The plates in a PartialFriction owner (Clutch, both Brakes): fn =
+  // fn_max*f_normalized, tau0 = mu0*cgeo*fn, tau0_max = peak*tau0,
+  // free = fn <= 0 and mu = sliding_mu(...). Returns the sliding torque
+  // (force) mu*cgeo*fn.
+  model::Expr pressed_plates(model::Equations& eq, int table, const FrictionModes& modes,
+                             const model::Expr& w, double start_backward_sign) const;
 
   model::Expr smoothness, peak, cgeo, fn_max, mu, fn, mu0, f_normalized;
 

@@ -23,17 +23,10 @@ void Brake::configure(const model::ParameterEvaluator& value) {
 }
 
 void Brake::equations(model::Equations& eq) const {
-  const mechanics::FrictionModes& f = shaft_.modes();
-  const mechanics::NormalForceFriction& p = plates_;
-  const int table = p.equations(eq, path());
+  const int table = plates_.equations(eq, path());
   shaft_.kinematics(eq, phi, w, a, tau);
-  eq.add(p.fn == p.fn_max * p.f_normalized);
-  eq.add(f.tau0 == p.mu0 * p.cgeo * p.fn);
-  eq.add(f.tau0_max == p.peak * f.tau0);
-  eq.add(f.free == less_equal(p.fn, 0.0));
   // MSL's table_signs: {1, 1} starting or sliding forward, else {-1, -1}.
-  eq.add(p.mu == mechanics::NormalForceFriction::sliding_mu(table, f, w, -1.0));
-  const model::Expr sliding = p.mu * p.cgeo * p.fn;
+  const model::Expr sliding = plates_.pressed_plates(eq, table, shaft_.modes(), w, -1.0);
   shaft_.losses(eq, tau, lossPower, sliding, sliding);
 }
 

@@ -23,17 +23,11 @@ void Clutch::configure(const model::ParameterEvaluator& value) {
 void Clutch::equations(model::Equations& eq) const {
   PartialCompliantWithRelativeStates::equations(eq);
   const mechanics::FrictionModes& f = modes_;
-  const mechanics::NormalForceFriction& p = plates_;
-  const int table = p.equations(eq, path());
+  const int table = plates_.equations(eq, path());
   eq.add(f.w_relfric == w_rel);
   eq.add(f.a_relfric == a_rel);
-  eq.add(p.fn == p.fn_max * p.f_normalized);
-  eq.add(f.free == less_equal(p.fn, 0.0));
-  eq.add(f.tau0 == p.mu0 * p.cgeo * p.fn);
-  eq.add(f.tau0_max == p.peak * f.tau0);
   // MSL's table_signs: {1, 1}, {1, -1}, {1, 1} or {-1, -1} for w_rel and mu.
-  eq.add(p.mu == mechanics::NormalForceFriction::sliding_mu(table, f, w_rel, 1.0));
-  const model::Expr sliding = p.mu * p.cgeo * p.fn;
+  const model::Expr sliding = plates_.pressed_plates(eq, table, f, w_rel, 1.0);
   eq.add(tau == f.friction(sliding, sliding, sliding, sliding));
   eq.add(lossPower == tau * f.w_relfric);
   heat_port_.equations(eq, lossPower);

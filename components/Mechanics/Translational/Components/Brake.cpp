@@ -21,17 +21,10 @@ void Brake::configure(const model::ParameterEvaluator& value) {
 }
 
 void Brake::equations(model::Equations& eq) const {
-  const mechanics::FrictionModes& fr = housing_.modes();
-  const mechanics::NormalForceFriction& p = plates_;
-  const int table = p.equations(eq, path());
+  const int table = plates_.equations(eq, path());
   housing_.kinematics(eq, s, v, a, f);
-  eq.add(p.fn == p.fn_max * p.f_normalized);
-  eq.add(fr.tau0 == p.mu0 * p.cgeo * p.fn);
-  eq.add(fr.tau0_max == p.peak * fr.tau0);
-  eq.add(fr.free == less_equal(p.fn, 0.0));
   // MSL's table_signs: {1, 1} starting or sliding forward, else {-1, -1}.
-  eq.add(p.mu == mechanics::NormalForceFriction::sliding_mu(table, fr, v, -1.0));
-  const model::Expr sliding = p.mu * p.cgeo * p.fn;
+  const model::Expr sliding = plates_.pressed_plates(eq, table, housing_.modes(), v, -1.0);
   housing_.losses(eq, f, lossPower, sliding, sliding);
 }
 
